@@ -1,0 +1,24 @@
+# The two commands of the README: `make demo` (sets up, runs the main job) and `make test`.
+PYTHON ?= python3.11
+VENV := .venv
+# One BLAS thread: threaded OpenBLAS slows worker processes and makes results irreproducible.
+export OPENBLAS_NUM_THREADS := 1
+export OMP_NUM_THREADS := 1
+
+$(VENV)/.installed: pyproject.toml
+	test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/python -m pip install -q --upgrade pip
+	$(VENV)/bin/python -m pip install -q -e '.[dev]'
+	touch $@
+
+.PHONY: setup test demo bench
+setup: $(VENV)/.installed
+
+test: $(VENV)/.installed
+	$(VENV)/bin/python -m pytest -q
+
+demo: $(VENV)/.installed
+	$(VENV)/bin/f3l bench crkr --problem triangular --rollouts 900 --split none --split 300 --repeats 2 --json runs/demo/bench.json --plots runs/demo
+
+bench: $(VENV)/.installed
+	$(VENV)/bin/python benchmarks/run_all.py

@@ -1,0 +1,3 @@
+from f3l_cli.cli import main
+
+main()

@@ -1,0 +1,37 @@
+"""The `f3l` command line: a thin Typer app; each command group lives in f3l_cli.commands."""
+
+from __future__ import annotations
+
+import importlib
+import sys
+
+import typer
+
+from f3l_cli.errors import F3lError
+
+app = typer.Typer(
+    name="f3l",
+    help="Structured robot motion learning with CrKR++ and the F3L framework.",
+    no_args_is_help=True,
+    pretty_exceptions_show_locals=False,
+    add_completion=False,
+)
+
+# Each module defines register(app), adding its commands.
+COMMAND_MODULES = ("bench", "walk", "structure")
+for _name in COMMAND_MODULES:
+    importlib.import_module(f"f3l_cli.commands.{_name}").register(app)
+
+
+def main() -> None:
+    """Entry point: user errors become one line on stderr and a non-zero exit, no traceback."""
+    verbose = "--verbose" in sys.argv
+    if verbose:
+        sys.argv.remove("--verbose")
+    try:
+        app()  # standalone: Typer handles usage errors (exit 2) and Ctrl-C (exit 130) itself
+    except F3lError as exc:
+        if verbose:
+            raise
+        typer.echo(f"error: {exc}", err=True)
+        sys.exit(exc.exit_code)

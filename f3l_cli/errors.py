@@ -1,0 +1,37 @@
+"""One exception family for everything a user can get wrong; the CLI maps it to a message."""
+
+
+class F3lError(Exception):
+    """Base of every error meant for a user: its message says what to fix."""
+
+    exit_code = 1
+
+
+class SettingsError(F3lError, ValueError):
+    """A unit setting is unknown, of the wrong type, or out of range."""
+
+    exit_code = 2
+
+
+class InputError(F3lError, ValueError):
+    """A state, parameter vector or cost handed to a unit is malformed."""
+
+    exit_code = 2
+
+
+class StructureError(F3lError):
+    """A YAML learning structure is malformed or impossible."""
+
+    exit_code = 2
+
+
+class TaskError(F3lError):
+    """A task could not be found, built, or evaluated."""
+
+
+class RunDirError(F3lError):
+    """A run directory is missing, busy, incompatible or damaged."""
+
+
+class RecordingError(F3lError):
+    """An MCAP recording is truncated, foreign, or of an incompatible version."""
