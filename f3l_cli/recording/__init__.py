@@ -1,0 +1,1 @@
+"""Recording: MCAP files with JSON-schema channels that survive a killed writer."""
