@@ -1,0 +1,52 @@
+"""The feedback mechanisms of section 5.2: ankle pitch, ankle roll and direction corrections.
+
+Pad readings are `PadForces` in grams-force (see `robot.FSR_UNITS_PER_NEWTON`): with newtons
+the thesis' η values are ~100× too weak to have a visible effect (feasibility trial).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class PadForces:
+    """Normal force on each pad, indexed [leg (left, right)][side (left, right)][front, back]."""
+
+    values: np.ndarray  # shape (2, 2, 2)
+
+    def front_minus_back(self) -> float:
+        return float(self.values[:, :, 0].sum() - self.values[:, :, 1].sum())
+
+    def left_minus_right(self) -> float:
+        return float(self.values[:, 0, :].sum() - self.values[:, 1, :].sum())
+
+
+@dataclass(frozen=True)
+class FeedbackSwitches:
+    """Which corrections run; Fig. 5.13 compares ankle feedback off/on, Fig. 5.14 direction."""
+
+    ankle_pitch: bool = True
+    ankle_roll: bool = True
+    direction: bool = True
+
+
+def ankle_pitch(pads: PadForces, params: Mapping[str, float]) -> float:
+    """F_pitch (deg/s, added to both ankles' ż_aPitch): front-loaded soles turn their toes up."""
+    return params["eta_pitch"] * pads.front_minus_back()
+
+
+def ankle_roll(pads: PadForces, params: Mapping[str, float]) -> float:
+    """F_roll (deg/s, added to ż_aRoll): the more loaded side edge of each sole rises."""
+    return params["eta_roll"] * pads.left_minus_right()
+
+
+def direction(heading: float, heading_rate: float, goal: float,
+              params: Mapping[str, float]) -> float:
+    """Ȧ_turn = η_α (η_β (θ_goal − θ) − θ̇), θ in radians (degrees were unstable on slopes)."""
+    error = math.remainder(goal - heading, 2 * math.pi)
+    return params["eta_alpha_direction"] * (params["eta_beta_direction"] * error - heading_rate)

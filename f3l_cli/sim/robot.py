@@ -1,0 +1,163 @@
+"""The DARwIn-OP in PyBullet behind named accessors: joints, force pads, IMU, torso pose.
+
+Nothing outside this module indexes PyBullet joints or links by number. PyBullet's base pose
+is the torso's principal inertial frame (rotated ~0.53 rad by the torso tensor's Ixz), not the
+URDF link frame: every torso pose read or set here goes through the local inertial frame.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from f3l_cli.sim.feedback import PadForces
+from f3l_cli.sim.world import pybullet as p
+from f3l_cli.sim.world import quiet
+
+ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
+URDF_FULL = ROBOTS_DIR / "darwin_op.urdf"
+URDF_RIGID_UPPER = ROBOTS_DIR / "darwin_op_rigid_upper.urdf"
+
+# Pad readings in grams-force: with newtons, Appendix A's η are ~100× too weak (darwin.md).
+FSR_UNITS_PER_NEWTON = 1000.0 / 9.81
+FRICTION = 1.0  # lateral friction of the ground and of every robot link (PyBullet multiplies them)
+PAD_ORDER = [[[f"{leg}_pad_{fore}_{side}" for fore in ("front", "back")]
+              for side in ("left", "right")] for leg in ("l", "r")]  # [leg][side][fore]
+GROUND_CLEARANCE = 0.0005  # m left between the lowest pad and the ground when placing
+PAD_HALF_HEIGHT = 0.001  # m, half the pads' thickness (robots/darwin_op_facts.yaml)
+
+
+@dataclass(frozen=True)
+class Imu:
+    """Torso orientation (roll, pitch, yaw; rad) and angular velocity (rad/s, world frame)."""
+
+    rpy: np.ndarray
+    angular_velocity: np.ndarray
+
+    @property
+    def heading(self) -> float:
+        return float(self.rpy[2])
+
+    @property
+    def heading_rate(self) -> float:
+        return float(self.angular_velocity[2])
+
+
+class Robot:
+    """One loaded DARwIn-OP and the ground plane it stands on."""
+
+    def __init__(self, cid: int, *, rigid_upper: bool = True):
+        self.cid = cid
+        urdf = URDF_RIGID_UPPER if rigid_upper else URDF_FULL
+        with quiet():
+            self.body = p.loadURDF(str(urdf), flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=cid)
+        plane = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=cid)
+        self.ground = p.createMultiBody(0, plane, physicsClientId=cid)
+        self.joint_index: dict[str, int] = {}
+        self.link_index: dict[str, int] = {"torso": -1}
+        self.joint_limits: dict[str, tuple[float, float]] = {}
+        for j in range(p.getNumJoints(self.body, physicsClientId=cid)):
+            info = p.getJointInfo(self.body, j, physicsClientId=cid)
+            self.link_index[info[12].decode()] = j
+            if info[2] == p.JOINT_REVOLUTE:
+                name = info[1].decode()
+                self.joint_index[name] = j
+                self.joint_limits[name] = (info[8], info[9])
+        self.joint_names = tuple(self.joint_index)
+        self._joint_ids = [self.joint_index[n] for n in self.joint_names]
+        self._pad_ids = np.array([[[self.link_index[n] for n in side] for side in leg] for leg in PAD_ORDER])
+        dyn = p.getDynamicsInfo(self.body, -1, physicsClientId=cid)
+        self._inertial_pos, self._inertial_orn = dyn[3], dyn[4]
+        self._inv_inertial = p.invertTransform(self._inertial_pos, self._inertial_orn)
+        for link in self.link_index.values():
+            p.changeDynamics(self.body, link, lateralFriction=FRICTION, physicsClientId=cid)
+        p.changeDynamics(self.ground, -1, lateralFriction=FRICTION, physicsClientId=cid)
+        # Free the joints from PyBullet's default velocity motors; the servo model drives them.
+        p.setJointMotorControlArray(self.body, self._joint_ids, p.VELOCITY_CONTROL,
+                                    forces=[0.0] * len(self._joint_ids), physicsClientId=cid)
+
+    # --- mass properties -------------------------------------------------------------------
+    def total_mass(self) -> float:
+        links = [-1, *self.link_index.values()]
+        return float(sum(p.getDynamicsInfo(self.body, i, physicsClientId=self.cid)[0] for i in set(links)))
+
+    # --- torso pose (URDF link frame, not PyBullet's inertial base frame) --------------------
+    def torso_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """Torso link origin (m) and orientation quaternion (x, y, z, w) in the world."""
+        pos, orn = p.getBasePositionAndOrientation(self.body, physicsClientId=self.cid)
+        pos, orn = p.multiplyTransforms(pos, orn, *self._inv_inertial)
+        return np.array(pos), np.array(orn)
+
+    def set_torso_pose(self, pos: Sequence[float], orn: Sequence[float]) -> None:
+        base_pos, base_orn = p.multiplyTransforms(pos, orn, self._inertial_pos, self._inertial_orn)
+        p.resetBasePositionAndOrientation(self.body, base_pos, base_orn, physicsClientId=self.cid)
+        p.resetBaseVelocity(self.body, [0, 0, 0], [0, 0, 0], physicsClientId=self.cid)
+
+    def imu(self) -> Imu:
+        _, orn = self.torso_pose()
+        _, ang = p.getBaseVelocity(self.body, physicsClientId=self.cid)
+        return Imu(np.array(p.getEulerFromQuaternion(orn)), np.array(ang))
+
+    def tilt(self) -> float:
+        """Angle (rad) between the torso's z axis and the world's (the ground normal)."""
+        _, orn = self.torso_pose()
+        z_axis_z = p.getMatrixFromQuaternion(orn)[8]
+        return float(np.arccos(np.clip(z_axis_z, -1.0, 1.0)))
+
+    # --- joints ------------------------------------------------------------------------------
+    def joint_angles(self) -> np.ndarray:
+        """Angles (rad) of the revolute joints, in `joint_names` order."""
+        states = p.getJointStates(self.body, self._joint_ids, physicsClientId=self.cid)
+        return np.array([s[0] for s in states])
+
+    def set_joint_angles(self, angles: Mapping[str, float]) -> None:
+        """Teleport joints (placing the robot only, never during a rollout)."""
+        for name, angle in angles.items():
+            p.resetJointState(self.body, self.joint_index[name], angle, 0.0, physicsClientId=self.cid)
+
+    def command_velocities(self, velocities: np.ndarray, max_torque: float) -> None:
+        """Velocity targets (rad/s, `joint_names` order) reached with at most max_torque N·m."""
+        p.setJointMotorControlArray(self.body, self._joint_ids, p.VELOCITY_CONTROL,
+                                    targetVelocities=list(velocities),
+                                    forces=[max_torque] * len(self._joint_ids), physicsClientId=self.cid)
+
+    def link_position(self, link: str) -> np.ndarray:
+        return np.array(p.getLinkState(self.body, self.link_index[link], physicsClientId=self.cid)[4])
+
+    def link_poses(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """World pose (position, quaternion) of every link frame, torso included."""
+        out = {"torso": self.torso_pose()}
+        ids = [i for i in self.link_index.values() if i >= 0]
+        names = [n for n, i in self.link_index.items() if i >= 0]
+        for name, state in zip(names, p.getLinkStates(self.body, ids, physicsClientId=self.cid)):
+            out[name] = (np.array(state[4]), np.array(state[5]))
+        return out
+
+    # --- force pads --------------------------------------------------------------------------
+    def pad_forces(self) -> PadForces:
+        """Normal force on each sole pad, grams-force, [leg][side][front, back]."""
+        per_link: dict[int, float] = {}
+        for c in p.getContactPoints(self.body, self.ground, physicsClientId=self.cid):
+            per_link[c[3]] = per_link.get(c[3], 0.0) + c[9]
+        values = np.vectorize(lambda i: per_link.get(int(i), 0.0))(self._pad_ids)
+        return PadForces(values * FSR_UNITS_PER_NEWTON)
+
+    # --- placing -----------------------------------------------------------------------------
+    def place(self, angles: Mapping[str, float], yaw: float = 0.0) -> None:
+        """Set the posture and put the robot with its right sole flat just above the ground."""
+        self.set_joint_angles(angles)
+        self.set_torso_pose((0, 0, 0), (0, 0, 0, 1))
+        foot_orn = p.getLinkState(self.body, self.link_index["r_foot"],
+                                  computeForwardKinematics=True, physicsClientId=self.cid)[5]
+        level = p.invertTransform((0, 0, 0), foot_orn)[1]
+        turn = p.getQuaternionFromEuler((0, 0, yaw))
+        orn = p.multiplyTransforms((0, 0, 0), turn, (0, 0, 0), level)[1]
+        self.set_torso_pose((0, 0, 0), orn)
+        centres = [p.getLinkState(self.body, int(i), computeForwardKinematics=True,
+                                  physicsClientId=self.cid)[4][2] for i in self._pad_ids.ravel()]
+        bottom = min(centres) - PAD_HALF_HEIGHT
+        self.set_torso_pose((0, 0, GROUND_CLEARANCE - bottom), orn)
+

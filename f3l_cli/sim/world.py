@@ -1,0 +1,58 @@
+"""The process's one PyBullet client, created lazily, reset before every rollout.
+
+PyBullet writes from C to file descriptors 1 and 2, so `contextlib.redirect_stdout` cannot keep
+stdout clean for JSON and paths: `quiet()` redirects the descriptors themselves.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import sys
+
+_client: int | None = None
+_client_gui = False
+
+
+@contextlib.contextmanager
+def quiet():
+    """Send whatever C code prints to fd 1 and 2 to /dev/null for the block's duration."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = [os.dup(1), os.dup(2)]
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 1)
+        os.dup2(devnull, 2)
+        yield
+    finally:
+        os.dup2(saved[0], 1)
+        os.dup2(saved[1], 2)
+        for fd in (*saved, devnull):
+            os.close(fd)
+
+
+with quiet():  # the import itself prints its build time to fd 2
+    import pybullet
+
+p = pybullet
+
+
+def client(gui: bool = False) -> int:
+    """The process-wide PyBullet client (DIRECT unless gui is asked for on first use)."""
+    global _client, _client_gui
+    if _client is None or not p.isConnected(_client):
+        with quiet():
+            _client = p.connect(p.GUI if gui else p.DIRECT)
+        _client_gui = gui
+    return _client
+
+
+def fresh(*, physics_hz: float, solver_iterations: int, gravity, gui: bool = False) -> int:
+    """Reset the client to an empty world with the given physics settings; returns the client id."""
+    cid = client(gui)
+    p.resetSimulation(physicsClientId=cid)
+    p.setPhysicsEngineParameter(fixedTimeStep=1.0 / physics_hz, numSolverIterations=solver_iterations,
+                                numSubSteps=0, deterministicOverlappingPairs=1, physicsClientId=cid)
+    p.setGravity(*map(float, gravity), physicsClientId=cid)
+    return cid
