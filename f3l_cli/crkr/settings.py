@@ -1,0 +1,107 @@
+"""The settings of one CrKR++ unit, under the thesis' names (section 3.3.2, Appendix B).
+
+Python attributes are snake_case; the camelCase names (``lambda`` too) are the aliases that
+YAML files and ``UnitSettings(**{...})`` use. Every field says its meaning and default.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from f3l_cli.errors import SettingsError
+
+
+def describe_validation_error(exc: ValidationError, prefix: str = "") -> str:
+    """One line per problem, each naming the setting's key path."""
+    lines = []
+    for err in exc.errors():
+        path = ".".join(str(p) for p in (*([prefix] if prefix else []), *err["loc"]))
+        msg = err["msg"]
+        if err["type"] == "extra_forbidden":
+            msg = "unknown setting (check the spelling against the thesis' names)"
+        lines.append(f"{path}: {msg}" if path else msg)
+    return "; ".join(lines)
+
+
+class UnitSettings(BaseModel):
+    """Fixed strategy parameters of a CrKR++ unit; the evolving state lives on the unit."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True)
+
+    number_state_variables: int = Field(1, alias="numberStateVariables", ge=1,
+                                        description="d, the dimension of the state.")
+    number_meta_parameters: int = Field(1, alias="numberMetaParameters", ge=1,
+                                        description="g, the number of parameters the unit maps to.")
+    lambda_: float = Field(1.0, alias="lambda", gt=0, allow_inf_nan=False,
+                           description="λ: cost regularisation; larger means slower, steadier learning. "
+                                       "Choose it on the scale of the task's costs.")
+    lambda_for_standardized_costs: float = Field(
+        25.0, alias="lambdaForStandardizedCosts", gt=0, allow_inf_nan=False,
+        description="λ_std: replaces λ once the standardization pool is full (λ·c_mean = λ_std·č).")
+    variance_multiplier: float = Field(1.0, alias="varianceMultiplier", ge=0, allow_inf_nan=False,
+                                       description="V: scales the exploration variance; 0 makes the unit deterministic.")
+    minimum_variance: float = Field(0.0, alias="minimumVariance", ge=0, allow_inf_nan=False,
+                                    description="Floor of σ² so that exploration never stops (0: no floor).")
+    kernel_std_dev: float = Field(1.0, alias="kernelStdDev", gt=0, allow_inf_nan=False,
+                                  description="σ_k of the Gaussian kernel, in state units.")
+    kernel_multiplier: float = Field(1.0, alias="kernelMultiplier", gt=0, allow_inf_nan=False,
+                                     description="M of the Gaussian kernel; k(s, s) = M.")
+    aging_factor: float = Field(0.0, alias="agingFactor", ge=0, allow_inf_nan=False,
+                                description="a: deepens the variance valleys as samples accumulate "
+                                            "(σ² ← σ*² exp(-a n (k(s,s) - σ*²))); 0: off.")
+    rollouts_per_run: int = Field(300, alias="rolloutsPerRun", ge=1,
+                                  description="r: samples per round; a round's regression is folded into the "
+                                              "accumulated mean when it fills (a split).")
+    maximum_cost: float = Field(math.inf, alias="maximumCost", gt=0,
+                                description="Trials costing more are rejected: counted, never learned from.")
+    maximum_cost_standardized: float = Field(math.inf, alias="maximumCostStandardized", gt=0,
+                                             description="Trials whose standardized cost č is higher are rejected.")
+    standardize_pool_size: int = Field(0, alias="standardizePoolSize", ge=0,
+                                       description="o: state-cost pairs kept for standardization; 0 turns it off.")
+    number_tryouts_considered_when_standardizing: int = Field(
+        9, alias="numberTryoutsConsideredWhenStandardizing", ge=2,
+        description="m: nearest pool entries whose costs standardize a new cost.")
+    max_admissible_distance_to_use_standardize_pool: float = Field(
+        math.inf, alias="maxAdmissibleDistanceToUseStandardizePool", gt=0,
+        description="Standardize only if all m neighbours are within this Euclidean distance.")
+    number_samples_before: int = Field(0, alias="numberSamplesBefore", ge=0,
+                                       description="Samples learned in earlier sessions, counted by the aging term.")
+    min_state_values: tuple[float, ...] | None = Field(
+        None, alias="minStateValues", description="Lower corner of the active-learning box (d values).")
+    max_state_values: tuple[float, ...] | None = Field(
+        None, alias="maxStateValues", description="Upper corner of the active-learning box (d values).")
+
+    def __init__(self, **data: Any) -> None:
+        try:
+            super().__init__(**data)
+        except ValidationError as exc:
+            raise SettingsError(describe_validation_error(exc)) from None
+
+    @model_validator(mode="after")
+    def _check_consistency(self) -> "UnitSettings":
+        m, o = self.number_tryouts_considered_when_standardizing, self.standardize_pool_size
+        if o and o < m:
+            raise ValueError(f"standardizePoolSize ({o}) must be 0 or at least "
+                             f"numberTryoutsConsideredWhenStandardizing ({m})")
+        box = (self.min_state_values, self.max_state_values)
+        if (box[0] is None) != (box[1] is None):
+            raise ValueError("give both minStateValues and maxStateValues, or neither")
+        if box[0] is not None:
+            d = self.number_state_variables
+            if len(box[0]) != d or len(box[1]) != d:
+                raise ValueError(f"minStateValues and maxStateValues need {d} values each")
+            if any(lo > hi or not (math.isfinite(lo) and math.isfinite(hi)) for lo, hi in zip(*box)):
+                raise ValueError("each minStateValues entry must be finite and <= its maxStateValues entry")
+        return self
+
+    @property
+    def standardizing(self) -> bool:
+        return self.standardize_pool_size > 0
+
+    def camel(self) -> dict[str, Any]:
+        """The settings under the thesis' names, JSON-safe (infinities as the string "inf")."""
+        out = self.model_dump(by_alias=True)
+        return {k: ("inf" if isinstance(v, float) and math.isinf(v) else v) for k, v in out.items()}
