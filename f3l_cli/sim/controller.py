@@ -67,18 +67,20 @@ class CpgController:
         self.a_turn = float(params["A_turn"])
 
     def step(self, dt: float, params: Mapping[str, float], *, f_pitch: float = 0.0,
-             f_roll: float = 0.0, a_turn_rate: float | None = None) -> np.ndarray:
+             f_roll: float = 0.0, a_turn_rate: float | None = None,
+             amplitude: float = 1.0) -> np.ndarray:
         """Advance by dt seconds (explicit Euler) and return the new z (2, 6), in degrees.
 
         f_pitch / f_roll are the ankle feedbacks (deg/s); a_turn_rate, when given, is the
-        direction feedback's Ȧ_turn, otherwise A_turn follows `params`.
+        direction feedback's Ȧ_turn, otherwise A_turn follows `params`. amplitude (0..1)
+        scales the motions, so that a gait can start from standing still.
         """
         phi_l, phi_r = self.phase
         k, w = params["k"], params["omega"]
         # Anti-phase coupling: sin(φ_o − φ_i − π) pulls φ_i − φ_o toward π.
         dphase = np.array([w + k * math.sin(phi_r - phi_l - math.pi),
                            w + k * math.sin(phi_l - phi_r - math.pi)])
-        dz = -params["alpha"] * (self.z - offsets(params)) + motions(self.phase, params, self.a_turn)
+        dz = -params["alpha"] * (self.z - offsets(params)) + amplitude * motions(self.phase, params, self.a_turn)
         dz[:, APITCH] += f_pitch
         dz[:, AROLL] += f_roll * np.array([ROLL_FEEDBACK_SIGN[leg] for leg in LEGS])
         self.z = self.z + dt * dz

@@ -26,6 +26,7 @@ from f3l_cli.sim.servo import ServoModel
 from f3l_cli.sim.world import pybullet as p
 
 CONTROL_DT = cost_mod.CONTROL_DT
+START_S = 2.0  # the motions' amplitude ramps from 0 to 1 over the gait's first seconds
 UPPER_BODY_POSTURE = {  # radians, servo convention (robots/darwin_op_facts.yaml)
     "r_shoulder_pitch": -0.8438, "l_shoulder_pitch": 0.7210, "r_shoulder_roll": -0.3119,
     "l_shoulder_roll": 0.3068, "r_elbow": 0.5114, "l_elbow": -0.5165,
@@ -213,7 +214,8 @@ def run(config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = No
             CONTROL_DT, params,
             f_pitch=feedback.ankle_pitch(pads, params) if sw.ankle_pitch else 0.0,
             f_roll=feedback.ankle_roll(pads, params) if sw.ankle_roll else 0.0,
-            a_turn_rate=feedback.direction(heading, rate, goal, params) if sw.direction else None)
+            a_turn_rate=feedback.direction(heading, rate, goal, params) if sw.direction else None,
+            amplitude=min(1.0, t / START_S) if START_S > 0 else 1.0)
         target[leg_slots] = list(servo_targets(z).values())
         command = target + (rng.normal(0, config.noise.servo_rad, len(target)) if config.noise.servo_rad else 0.0)
         robot.command_velocities(config.servo.velocities(command, angles, lower, upper),

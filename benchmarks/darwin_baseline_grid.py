@@ -1,0 +1,71 @@
+"""The baseline (no learning) 9×9 grid of Figs. 5.13 / 5.17 "before": default parameters on
+every (s_frontal, s_lateral) cell over ±0.16 rad, with or without the ankle feedbacks.
+
+Usage: python benchmarks/darwin_baseline_grid.py --ankle-feedback on|off [--n 9] [--limit 0.16]
+Writes runs/darwin_baseline_grid_ankle_<on|off>.json (rewritten after every cell, so a partial
+run keeps its cells) and prints a Markdown table of costs (F = fell) to stdout when done.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+
+from f3l_cli.tasks.darwin_slopes import DarwinSlopes  # noqa: E402
+
+
+def markdown(cells: list[dict], fronts, laterals) -> str:
+    by = {(round(c["s_frontal"], 6), round(c["s_lateral"], 6)): c for c in cells}
+    head = "| s_frontal \\ s_lateral | " + " | ".join(f"{s:+.2f}" for s in laterals) + " |"
+    lines = [head, "|" + "---|" * (len(laterals) + 1)]
+    for f in fronts:
+        row = []
+        for s in laterals:
+            c = by.get((round(f, 6), round(s, 6)))
+            row.append("" if c is None else f"{c['cost']:.3g}" + (" F" if c["fell"] else ""))
+        lines.append(f"| {f:+.2f} | " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--ankle-feedback", choices=("on", "off"), required=True)
+    ap.add_argument("--n", type=int, default=9)
+    ap.add_argument("--limit", type=float, default=0.16)
+    ap.add_argument("--out", type=Path)
+    args = ap.parse_args()
+    out = args.out or Path("runs") / f"darwin_baseline_grid_ankle_{args.ankle_feedback}.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    task = DarwinSlopes(ankle_feedback=args.ankle_feedback == "on")
+    values = np.linspace(-args.limit, args.limit, args.n)
+    defaults = np.array(list(DarwinSlopes.parameters.values()))
+    cells = []
+    started = time.perf_counter()
+    for f in values:
+        for s in values:
+            r = task.rollout([f, s], defaults)
+            cells.append({"s_frontal": float(f), "s_lateral": float(s), "cost": r.cost, "fell": r.fell,
+                          "fall_time": r.fall_time, "distance_forward": r.distance_forward,
+                          "final_heading_deg": r.summary()["final_heading_deg"],
+                          "wall_seconds": r.wall_seconds})
+            print(f"({f:+.2f}, {s:+.2f}) cost {r.cost:.4g} fell {r.fell}", file=sys.stderr, flush=True)
+            out.write_text(json.dumps({"ankle_feedback": args.ankle_feedback == "on",
+                                       "task_options": task.options, "cells": cells,
+                                       "wall_seconds": time.perf_counter() - started}, indent=1))
+    costs = np.array([c["cost"] for c in cells])
+    print(f"ankle feedback {args.ankle_feedback}: mean cost {costs.mean():.4g}, "
+          f"falls {sum(c['fell'] for c in cells)}/{len(cells)}, median {np.median(costs):.4g}\n")
+    print(markdown(cells, values, values))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

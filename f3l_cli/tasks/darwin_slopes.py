@@ -1,0 +1,75 @@
+"""The chapter-5 task: the cost of walking on a slope (s_frontal, s_lateral) with 12 gait parameters.
+
+Cheap to construct and to pickle (it holds only options); the PyBullet client is created on
+the first `cost` call, one per process, and every rollout starts from a reset world, so a cost
+does not depend on what the process simulated before.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from f3l_cli.errors import InputError
+from f3l_cli.sim.defaults import DEFAULTS, GAIT_PARAMETERS
+
+
+class DarwinSlopes:
+    """γ_walkSlope of section 5.3.1: state (s_frontal, s_lateral) in rad, absolute gait parameters."""
+
+    state_space = {"s_frontal": (-0.2, 0.2), "s_lateral": (-0.2, 0.2)}
+    parameters = {name: DEFAULTS[name] for name in GAIT_PARAMETERS}
+
+    def __init__(self, *, fade_s: float = 67.0, hold_s: float = 33.0, ankle_feedback: bool = True,
+                 direction_feedback: bool = True, physics_hz: float = 500.0,
+                 solver_iterations: int = 50, imu_noise: float = 0.0, fsr_noise: float = 0.0,
+                 servo_noise: float = 0.0, seed: int = 0):
+        for name, value in (("fade_s", fade_s), ("hold_s", hold_s)):
+            if not math.isfinite(value) or value < 0:
+                raise InputError(f"{name} must be a finite number of seconds ≥ 0, got {value}")
+        if fade_s + hold_s < 1.0:
+            raise InputError("fade_s + hold_s must be at least 1 s (one reward cycle is 0.96 s)")
+        if not (100.0 <= physics_hz <= 2000.0) or int(solver_iterations) < 1:
+            raise InputError("physics_hz must be in [100, 2000] and solver_iterations ≥ 1")
+        for name, value in (("imu_noise", imu_noise), ("fsr_noise", fsr_noise), ("servo_noise", servo_noise)):
+            if not math.isfinite(value) or value < 0:
+                raise InputError(f"{name} must be a standard deviation ≥ 0, got {value}")
+        self.options = dict(fade_s=float(fade_s), hold_s=float(hold_s), ankle_feedback=bool(ankle_feedback),
+                            direction_feedback=bool(direction_feedback), physics_hz=float(physics_hz),
+                            solver_iterations=int(solver_iterations), imu_noise=float(imu_noise),
+                            fsr_noise=float(fsr_noise), servo_noise=float(servo_noise), seed=int(seed))
+
+    def config(self, state, params):
+        """The episode for one rollout (validated): the slopes and the absolute parameters."""
+        from f3l_cli.sim.episode import EpisodeConfig, Noise
+        from f3l_cli.sim.feedback import FeedbackSwitches
+
+        state = np.asarray(state, float)
+        params = np.asarray(params, float)
+        if state.shape != (len(self.state_space),) or not np.all(np.isfinite(state)):
+            raise InputError(f"state must be {len(self.state_space)} finite numbers "
+                             f"{tuple(self.state_space)}, got {state.tolist()}")
+        if params.shape != (len(self.parameters),) or not np.all(np.isfinite(params)):
+            raise InputError(f"params must be {len(self.parameters)} finite numbers, got shape {params.shape}")
+        if np.any(np.abs(state) >= 1.0):
+            raise InputError(f"slopes are in radians and must be within ±1, got {state.tolist()}")
+        o = self.options
+        return EpisodeConfig(
+            s_frontal=float(state[0]), s_lateral=float(state[1]), fade_s=o["fade_s"], hold_s=o["hold_s"],
+            params=dict(zip(self.parameters, params.tolist())),
+            switches=FeedbackSwitches(ankle_pitch=o["ankle_feedback"], ankle_roll=o["ankle_feedback"],
+                                      direction=o["direction_feedback"]),
+            physics_hz=o["physics_hz"], solver_iterations=o["solver_iterations"],
+            noise=Noise(imu_rad=o["imu_noise"], fsr_gf=o["fsr_noise"], servo_rad=o["servo_noise"],
+                        seed=o["seed"]))
+
+    def rollout(self, state, params):
+        """The full episode result (trajectory, fall, cost) for one rollout."""
+        from f3l_cli.sim import episode
+
+        return episode.run(self.config(state, params))
+
+    def cost(self, state, params) -> float:
+        """C_final of section 5.3.3 for walking the slope `state` with absolute `params`."""
+        return float(self.rollout(state, params).cost)
