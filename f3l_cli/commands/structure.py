@@ -1,5 +1,97 @@
-"""Placeholder until this command group lands."""
+"""`f3l run / resume / evaluate / inspect / validate / graph`: learning structures from YAML.
+
+Results other tools read (paths, JSON) go to stdout; progress, logs and errors to stderr.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import List, Optional
+
+import typer
+
+from f3l_cli.errors import StructureError
 
 
-def register(app):
-    return None
+def _argv() -> list[str]:
+    return ["f3l", *sys.argv[1:]]
+
+
+def run(structure: Path = typer.Argument(..., help="The YAML learning structure."),
+        out: Optional[Path] = typer.Option(None, "--out", help="Parent folder for a new run directory (default runs/)."),
+        run_dir: Optional[Path] = typer.Option(None, "--run-dir", help="Exact run directory (new or empty)."),
+        seed: Optional[int] = typer.Option(None, "--seed", help="Root seed (overrides the structure's)."),
+        workers: int = typer.Option(1, "--workers", min=1, help="Local worker processes for rollouts."),
+        executor: str = typer.Option("local", "--executor", help="Only 'local' is available (Ray is not installed)."),
+        set_: List[str] = typer.Option([], "--set", help="Override a key: dotted.key=value (value is YAML)."),
+        ) -> None:
+    """Validate, compile and run every step, checkpointing and recording; prints the run directory."""
+    if executor != "local":
+        raise StructureError(f"--executor {executor!r} is not available: only 'local' (a process pool; "
+                             "use --workers N) is implemented")
+    from f3l_cli.runs.session import start
+    if out is not None and run_dir is not None:
+        raise StructureError("give --out or --run-dir, not both")
+    rd = start(structure, out=out, run_dir=run_dir, seed=seed, workers=workers, overrides=set_, argv=_argv())
+    typer.echo(str(rd.path))
+
+
+def resume(run_dir: Path = typer.Argument(..., help="An interrupted run directory."),
+           workers: int = typer.Option(1, "--workers", min=1, help="Local worker processes for rollouts.")) -> None:
+    """Continue an interrupted run from its checkpoints and recording; ends bit-identical to an
+    uninterrupted run."""
+    from f3l_cli.runs.session import resume as resume_run
+    rd = resume_run(run_dir, workers=workers, argv=_argv())
+    typer.echo(str(rd.path))
+
+
+def validate(structure: Path = typer.Argument(..., help="The YAML learning structure."),
+             set_: List[str] = typer.Option([], "--set", help="Override a key: dotted.key=value."),
+             resolved: bool = typer.Option(False, "--resolved", help="Print the resolved structure as JSON.")) -> None:
+    """Check a structure (keys, names, DAG, ranges, settings); exit 0 if it can run."""
+    from f3l_cli.f3l.structure import compile_file
+    plan = compile_file(structure, set_)
+    if resolved:
+        typer.echo(json.dumps(plan.resolved(), indent=2, default=str))
+    else:
+        typer.echo(f"{structure}: ok ({len(plan.steps)} steps, {len(plan.primitives)} primitives, "
+                   f"task {plan.performer}, {len(plan.states)} states -> {len(plan.parameters)} parameters)")
+
+
+def graph(structure: Path = typer.Argument(..., help="The YAML learning structure."),
+          format: str = typer.Option("text", "--format", help="text, mermaid or dot.")) -> None:
+    """Show the structure's DAG of steps."""
+    from f3l_cli.f3l import graph as g
+    from f3l_cli.f3l.structure import compile_file
+    render = {"text": g.text, "mermaid": g.mermaid, "dot": g.dot}.get(format)
+    if render is None:
+        raise StructureError(f"--format must be text, mermaid or dot, got {format!r}")
+    typer.echo(render(compile_file(structure)))
+
+
+def inspect(run_dir: Path = typer.Argument(..., help="A run directory."),
+            as_json: bool = typer.Option(False, "--json", help="Print JSON on stdout.")) -> None:
+    """What a run holds: status, steps, rollouts, checkpoints, costs, primitive fingerprints."""
+    from f3l_cli.reports.inspect import describe, render
+    info = describe(run_dir)
+    typer.echo(json.dumps(info, indent=2, default=str) if as_json else render(info))
+
+
+def evaluate(run_dir: Path = typer.Argument(..., help="A run directory."),
+             step: Optional[str] = typer.Option(None, "--step", help="Evaluate this step's mix (default: the final policy)."),
+             grid: List[str] = typer.Option([], "--grid", help="VAR=LO:HI:N (repeat for 2-D)."),
+             json_path: Optional[Path] = typer.Option(None, "--json", help="Also write the JSON here."),
+             workers: int = typer.Option(1, "--workers", min=1, help="Local worker processes for grid cells."),
+             out: Optional[Path] = typer.Option(None, "--out", help="Report folder (default RUN/reports/NAME).")) -> None:
+    """The policy's cost over a grid beside the baseline (no learning): PNG, HTML, CSV, JSON,
+    a terminal table, and the learning curves."""
+    from f3l_cli.reports.evaluate import evaluate_run
+    folder = evaluate_run(run_dir, step=step, grid=grid, json_path=json_path, workers=workers, out=out)
+    typer.echo(str(folder))
+
+
+def register(app: typer.Typer) -> None:
+    for fn in (run, resume, evaluate, inspect, validate, graph):
+        app.command(fn.__name__)(fn)

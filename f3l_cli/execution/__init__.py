@@ -1,0 +1,1 @@
+"""Executors: where rollouts run (in this process, or in a local process pool)."""

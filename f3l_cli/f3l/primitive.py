@@ -1,0 +1,139 @@
+"""Primitives as data: what a step produces, what a mix reads, what the run directory stores.
+
+A primitive maps some of the structure's states to some of its parameters. Its learnable form
+is the engine's :class:`~f3l_cli.crkr.Baseline` (a sum of kernel expansions, each with its own
+kernel, plus the last round and pool a unit needs to continue). A merge through a user's
+combining function, or a ⊕ over primitives that read different states, has no such form: it is
+kept as its parts and can be evaluated and fixed, but not learned further.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from f3l_cli.crkr import Baseline, Expansion, kernel_from_dict
+from f3l_cli.errors import RunDirError
+
+FORMAT = "f3l-primitive"
+COLUMNS = "columns:"
+VERSION = 1
+
+
+@dataclass(frozen=True, eq=False)
+class Primitive:
+    """A named mapping from ``states`` to ``parameters`` (names, in the structure's order)."""
+
+    name: str
+    states: tuple[str, ...]
+    parameters: tuple[str, ...]
+    baseline: Baseline | None = None  # the learnable form
+    parts: tuple["Primitive", ...] = ()  # a combination that is not a single kernel sum
+    combine: str = "oplus"
+
+    @property
+    def learnable(self) -> bool:
+        return self.baseline is not None
+
+    def __call__(self, states: np.ndarray, state_names: tuple[str, ...]) -> np.ndarray:
+        """Outputs (q, len(parameters)) at full structure states (q, len(state_names))."""
+        from f3l_cli.f3l.mix import combine_outputs  # mix depends on primitives, not the reverse
+        states = np.atleast_2d(np.asarray(states, dtype=float))
+        if self.baseline is not None:
+            cols = [state_names.index(s) for s in self.states]
+            return self.baseline.mean(states[:, cols])
+        if self.combine.startswith(COLUMNS):  # a branch of a composite
+            cols = [int(c) for c in self.combine[len(COLUMNS):].split(",")]
+            return self.parts[0](states, state_names)[:, cols]
+        return combine_outputs(self.combine, [p(states, state_names) for p in self.parts],
+                               [p.parameters for p in self.parts], self.parameters)
+
+    # -- stored form: arrays + JSON, never pickle ------------------------------------------
+    def arrays(self) -> tuple[dict[str, np.ndarray], dict]:
+        arrays: dict[str, np.ndarray] = {}
+        meta: dict = {"format": FORMAT, "version": VERSION, "name": self.name, "states": list(self.states),
+                      "parameters": list(self.parameters), "combine": self.combine}
+        if self.baseline is not None:
+            b = self.baseline
+            meta["kernels"] = [e.kernel.to_dict() for e in b.expansions]
+            meta["n_samples"] = int(b.n_samples)
+            for i, e in enumerate(b.expansions):
+                arrays[f"expansion{i}_centres"] = np.asarray(e.centres, float)
+                arrays[f"expansion{i}_weights"] = np.asarray(e.weights, float)
+            for key in ("last_states", "last_costs", "pool_states", "pool_costs"):
+                value = getattr(b, key)
+                if value is not None:
+                    arrays[key] = np.asarray(value, float)
+        meta["parts"] = []
+        for j, part in enumerate(self.parts):
+            sub_arrays, sub_meta = part.arrays()
+            meta["parts"].append(sub_meta)
+            arrays.update({f"part{j}/{k}": v for k, v in sub_arrays.items()})
+        return arrays, meta
+
+    @classmethod
+    def from_arrays(cls, arrays: dict[str, np.ndarray], meta: dict) -> "Primitive":
+        if meta.get("format") != FORMAT:
+            raise RunDirError(f"not an f3l primitive (format {meta.get('format')!r})")
+        if meta.get("version") != VERSION:
+            raise RunDirError(f"primitive format version {meta.get('version')} cannot be read by this "
+                              f"f3l (it reads version {VERSION})")
+        baseline = None
+        if "kernels" in meta:
+            exps = tuple(Expansion(kernel_from_dict(k), arrays[f"expansion{i}_centres"], arrays[f"expansion{i}_weights"])
+                         for i, k in enumerate(meta["kernels"]))
+            baseline = Baseline(exps, arrays.get("last_states"), arrays.get("last_costs"),
+                                arrays.get("pool_states"), arrays.get("pool_costs"), int(meta["n_samples"]))
+        parts = tuple(cls.from_arrays({k.split("/", 1)[1]: v for k, v in arrays.items() if k.startswith(f"part{j}/")}, m)
+                      for j, m in enumerate(meta.get("parts", [])))
+        return cls(meta["name"], tuple(meta["states"]), tuple(meta["parameters"]), baseline, parts,
+                   meta.get("combine", "oplus"))
+
+    def fingerprint(self) -> str:
+        """SHA-256 over the arrays (names, dtypes, shapes, bytes) and the kernels: equal iff bit-identical."""
+        arrays, meta = self.arrays()
+        h = hashlib.sha256()
+        h.update(json.dumps({k: meta.get(k) for k in ("states", "parameters", "combine", "kernels", "n_samples")},
+                            sort_keys=True).encode())
+        for key in sorted(arrays):
+            a = np.ascontiguousarray(arrays[key])
+            h.update(f"{key}|{a.dtype.str}|{a.shape}".encode())
+            h.update(a.tobytes())
+        return h.hexdigest()
+
+    def save(self, path: str | os.PathLike) -> None:
+        arrays, meta = self.arrays()
+        write_npz(path, arrays, meta)
+
+    @classmethod
+    def load(cls, path: str | os.PathLike) -> "Primitive":
+        arrays, meta = read_npz(path)
+        return cls.from_arrays(arrays, meta)
+
+
+def write_npz(path: str | os.PathLike, arrays: dict[str, np.ndarray], meta: dict) -> None:
+    """Arrays plus JSON meta in one .npz, written to a temporary name, fsynced, then renamed."""
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "wb") as f:
+        np.savez(f, __meta__=np.frombuffer(json.dumps(meta).encode(), dtype=np.uint8), **arrays)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def read_npz(path: str | os.PathLike) -> tuple[dict[str, np.ndarray], dict]:
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            arrays = {k: data[k] for k in data.files if k != "__meta__"}
+            meta = json.loads(data["__meta__"].tobytes().decode())
+    except FileNotFoundError:
+        raise RunDirError(f"{path}: missing") from None
+    except (OSError, ValueError, KeyError, EOFError) as exc:
+        raise RunDirError(f"{path}: damaged or not an f3l file ({exc})") from None
+    return arrays, meta

@@ -1,0 +1,292 @@
+"""The DAG runner: runs a plan's steps into a run directory, resumably.
+
+Steps whose ``after`` steps are complete run side by side: each asks for a batch, the executor
+evaluates it, the step is told the costs. A step's randomness is its own (seeded from the root
+seed, its id and the rollout index), and it sees only its ancestors' results, so how steps and
+rollouts interleave never changes a result. After each batch the rollouts are flushed to the
+recording; every ``checkpointEvery`` rollouts the step's state goes to its checkpoint file. On
+resume, rollouts found in the recording after the last checkpoint are replayed (checked against
+what the step asks for again, bit for bit) instead of re-run: the robot's time is not wasted.
+"""
+
+from __future__ import annotations
+
+import signal
+import time
+from collections import deque
+from concurrent.futures import FIRST_COMPLETED, Future, wait
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from f3l_cli.errors import F3lError
+from f3l_cli.execution.executor import Outcome
+from f3l_cli.f3l.operations import branch, merge
+from f3l_cli.f3l.step import Batch, StepRun, TaskFrame
+from f3l_cli.f3l.structure import Plan, StepPlan
+from f3l_cli.recording.run_log import ROLLOUT, TEST, RunRecorder
+from f3l_cli.runs.rundir import RunDir, utc_now
+
+
+class Interrupted(F3lError):
+    """The run was stopped by a signal after checkpointing; ``f3l resume`` continues it."""
+
+    exit_code = 130
+
+
+class StopSignals:
+    """SIGINT/SIGTERM set a flag the runner checks between batches (a second Ctrl-C forces)."""
+
+    def __init__(self):
+        self.reason: str | None = None
+        self._old = {}
+
+    def __enter__(self):
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            self._old[sig] = signal.signal(sig, self._handle)
+        return self
+
+    def _handle(self, signum, frame):
+        if self.reason is not None and signum == signal.SIGINT:
+            raise KeyboardInterrupt
+        self.reason = signal.Signals(signum).name
+
+    def __exit__(self, *exc):
+        for sig, old in self._old.items():
+            signal.signal(sig, old)
+
+
+@dataclass
+class _Active:
+    run: StepRun
+    batch: Batch | None = None
+    futures: list[Future] = field(default_factory=list)
+    last_checkpoint: int = 0
+    started: float = field(default_factory=time.perf_counter)
+    recent: deque = field(default_factory=lambda: deque(maxlen=50))
+    rollouts_at_start: int = 0
+
+
+class Runner:
+    def __init__(self, plan: Plan, rundir: RunDir, executor, recorder: RunRecorder,
+                 replay: tuple[dict, dict] = ({}, {}), progress=None, stop: StopSignals | None = None):
+        self.plan, self.rundir, self.executor, self.recorder = plan, rundir, executor, recorder
+        self.replay_rollouts, self.replay_tests = replay
+        self.progress = progress
+        self.stop = stop or StopSignals()
+        self.frame = TaskFrame(plan)
+        self.replayed = 0
+
+    # -- the loop ----------------------------------------------------------------------------
+    def run(self) -> None:
+        completed = set(self.rundir.completed_steps())
+        active: dict[str, _Active] = {}
+        # On an error the checkpoints on disk stand: each was written between two batches.
+        while True:
+            if self.stop.reason:
+                self._interrupt(active)
+            self._start_ready(completed, active)
+            if not active:
+                return
+            futures = [f for a in active.values() for f in a.futures]
+            wait(futures, timeout=0.5, return_when=FIRST_COMPLETED)
+            for sid, a in list(active.items()):
+                if all(f.done() for f in a.futures) and self._advance(a):
+                    del active[sid]
+                    completed.add(sid)
+
+    def _start_ready(self, completed: set, active: dict) -> None:
+        changed = True
+        while changed:
+            changed = False
+            for step in self.plan.steps:
+                if step.id in completed or step.id in active or not all(d in completed for d in step.after):
+                    continue
+                if step.kind == "learn":
+                    active[step.id] = self._start(step)
+                else:
+                    self._manipulate(step)
+                    completed.add(step.id)
+                    changed = True
+
+    def _start(self, step: StepPlan) -> _Active:
+        inputs = {name: self.rundir.primitive(version, name) for name, version in step.mix if version}
+        restore = self.rundir.load_checkpoint(step.id)
+        run = StepRun(self.plan, step, inputs, self.frame, restore)
+        a = _Active(run, last_checkpoint=run.rollouts, rollouts_at_start=run.rollouts)
+        self.recorder.event(step.id, "resumed" if restore else "started", run.rollouts)
+        if self.progress:
+            self.progress.add(step, run)
+        self._schedule(a)
+        return a
+
+    def _schedule(self, a: _Active) -> None:
+        run = a.run
+        if run.test_due:
+            a.batch = run.test_batch()
+        elif not run.done:
+            a.batch = run.ask()
+        else:
+            a.batch, a.futures = None, []
+            return
+        a.futures = self._submit(run.step.id, a.batch, run.rollouts)
+
+    def _advance(self, a: _Active) -> bool:
+        """Tell a finished batch, record and checkpoint; True when the step is complete."""
+        run, batch = a.run, a.batch
+        if batch is not None:
+            outcomes = [f.result() for f in a.futures]
+            if batch.test:
+                run.tell_test(outcomes)
+                self.recorder.write(TEST, {"step": run.step.id, "rollouts": run.rollouts,
+                                           "mean_cost": run.curve[-1][1], "failed": run.curve[-1][2],
+                                           "costs": [o.cost for o in outcomes]})
+            else:
+                self._record(run, batch, run.tell(batch, outcomes), outcomes)
+                a.recent.extend(o.cost for o in outcomes)
+                every = run.settings.checkpointEvery
+                if run.rollouts // every > a.last_checkpoint // every:
+                    self.recorder.flush()
+                    self._checkpoint(a)
+            self.recorder.flush()
+            if self.progress:
+                self.progress.update(run, a)
+        self._schedule(a)
+        if a.batch is None:
+            self._finish(a)
+            return True
+        return False
+
+    # -- rollouts, replayed or evaluated --------------------------------------------------------
+    def _submit(self, step_id: str, batch: Batch, rollouts: int) -> list[Future]:
+        futures: list[Future | None] = [None] * len(batch.jobs)
+        if batch.test:
+            seen = self.replay_tests.get((step_id, rollouts))
+            if seen is not None and len(seen["costs"]) == len(batch.jobs):
+                for j, cost in enumerate(seen["costs"]):
+                    futures[j] = _done(Outcome(cost, None if cost is not None else "replayed failure", 0.0))
+        else:
+            absolute = self.frame.absolute(batch.offsets)
+            for j, index in enumerate(batch.indices):
+                seen = self.replay_rollouts.get((step_id, index))
+                if seen is not None and seen["state"] == self._named(self.plan.states, batch.states[j]) \
+                        and seen["parameters"] == self._named(self.plan.parameters, absolute[j]):
+                    futures[j] = _done(Outcome(seen["cost"], seen["error"], seen["wall_s"]))
+                    self.replayed += 1
+        todo = [j for j, f in enumerate(futures) if f is None]
+        if todo:
+            for j, f in zip(todo, self.executor.submit([batch.jobs[j] for j in todo])):
+                futures[j] = f
+        return futures
+
+    @staticmethod
+    def _named(names, values) -> dict:
+        return {n: float(v) for n, v in zip(names, values)}
+
+    def _record(self, run: StepRun, batch: Batch, records: list[dict], outcomes: list[Outcome]) -> None:
+        absolute = self.frame.absolute(batch.offsets)
+        names = [u.primitive for u in run.step.learn]
+        for j, (record, outcome) in enumerate(zip(records, outcomes)):
+            self.recorder.write(ROLLOUT, {
+                "step": run.step.id, "index": record["index"],
+                "state": self._named(self.plan.states, batch.states[j]),
+                "parameters": self._named(self.plan.parameters, absolute[j]),
+                "residuals": {n: [float(v) for v in r[j]] for n, r in zip(names, batch.residuals)},
+                "cost": record["cost"], "status": record["status"], "units": record["units"],
+                "error": record["error"], "wall_s": outcome.wall_s})
+
+    # -- checkpoints, results, interruption ----------------------------------------------------
+    def _checkpoint(self, a: _Active) -> None:
+        arrays, meta = a.run.state_dict()
+        self.rundir.save_checkpoint(a.run.step.id, arrays, meta)
+        a.last_checkpoint = a.run.rollouts
+
+    def _finish(self, a: _Active) -> None:
+        run = a.run
+        self._checkpoint(a)  # the final state, before rounds are closed
+        primitives = run.finish()
+        self.rundir.write_result(run.step.id, primitives, {
+            "step": run.step.id, "kind": "learn", "completed": utc_now(), "rollouts": run.rollouts,
+            "failed": run.failed, "rejected": run.rejected, "samples": run.new_samples,
+            "curve": run.curve, "wall_s_last_session": time.perf_counter() - a.started})
+        self.recorder.primitives(run.step.id, primitives, self.rundir.result_dir(run.step.id))
+        self.recorder.event(run.step.id, "completed", run.rollouts)
+        if self.progress:
+            self.progress.finish(run)
+
+    def _manipulate(self, step: StepPlan) -> None:
+        inputs = [self.rundir.primitive(version, name) for name, version in step.inputs]
+        names = lambda sig: tuple(self.plan.parameters[i] for i in sig.parameters)  # noqa: E731
+        if step.kind == "branch":
+            result = branch(inputs[0], step.columns, {n: names(self.plan.primitives[n]) for n in step.outputs})
+        else:
+            (into,) = step.outputs
+            sig = self.plan.primitives[into]
+            result = {into: merge(inputs, into, tuple(self.plan.states[i] for i in sig.states), names(sig),
+                                  step.combine)}
+        self.rundir.write_result(step.id, result, {"step": step.id, "kind": step.kind, "completed": utc_now(),
+                                                   "inputs": {n: v for n, v in step.inputs}})
+        self.recorder.primitives(step.id, result, self.rundir.result_dir(step.id))
+        self.recorder.event(step.id, "completed", 0)
+
+    def _interrupt(self, active: dict) -> None:
+        for a in active.values():
+            self._checkpoint(a)
+        self.recorder.flush()
+        raise Interrupted(f"stopped by {self.stop.reason} after checkpointing "
+                          f"{', '.join(f'step {s} at rollout {a.run.rollouts}' for s, a in active.items()) or 'nothing'}")
+
+
+def _done(outcome: Outcome) -> Future:
+    f: Future = Future()
+    f.set_result(outcome)
+    return f
+
+
+def keep_for_resume(rundir: RunDir):
+    """The recording's messages a resume keeps: all of completed steps, and of the others only
+    what their checkpoint already contains (the rest is replayed and written again)."""
+    completed = set(rundir.completed_steps())
+    cut: dict[str, tuple[int, set]] = {}
+
+    def limits(step_id):
+        if step_id not in cut:
+            ck = rundir.load_checkpoint(step_id)
+            cut[step_id] = (0, set()) if ck is None else (ck[1]["rollouts"], {c[0] for c in ck[1]["curve"]})
+        return cut[step_id]
+
+    def keep(topic, _t, m):
+        if topic not in (ROLLOUT, TEST) or m.get("step") in completed:
+            return True
+        rollouts, tests = limits(m["step"])
+        return m["index"] < rollouts if topic == ROLLOUT else m["rollouts"] in tests
+
+    return keep
+
+
+def fingerprints(plan: Plan, rundir: RunDir) -> dict[str, dict]:
+    """SHA-256 per primitive of the final policy (the plan's result)."""
+    out = {}
+    for name, version in plan.result:
+        summary = rundir.step_summary(version)
+        out[name] = {"sha256": summary["primitives"][name], "step": version}
+    return out
+
+
+def policy(plan: Plan, rundir: RunDir, step_id: str | None = None):
+    """The primitives of the final policy, or of a step's mix as it ended."""
+    if step_id is None:
+        pairs = plan.result
+    else:
+        step = plan.step(step_id)
+        if step.kind != "learn":
+            pairs = tuple((n, step.id) for n in step.outputs)
+        else:
+            pairs = tuple((u.primitive, step.id) for u in step.learn) + step.fixed
+    return [rundir.primitive(v, n) for n, v in pairs]
+
+
+def mix_offsets(plan: Plan, primitives, states: np.ndarray) -> np.ndarray:
+    from f3l_cli.f3l.mix import combine_outputs
+    outputs = [p(states, plan.states) for p in primitives]
+    return combine_outputs(plan.combine, outputs, [p.parameters for p in primitives], plan.parameters)

@@ -1,0 +1,118 @@
+"""The YAML language of learning structures, as frozen pydantic models.
+
+These models check form only (keys, types, signs); :mod:`f3l_cli.f3l.structure` checks meaning
+(names, the DAG, ranges against the task). Unit settings keep the thesis' camelCase names and
+are validated by the engine's :class:`~f3l_cli.crkr.UnitSettings`; the step keys below are the
+framework's own and share the ``defaults``/``settings`` blocks with them.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal, Union
+
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
+
+
+def _as_name(value: Any) -> Any:
+    """Step ids may be written 1 or "1"; both name the same step."""
+    return str(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else value
+
+
+Name = Annotated[str, BeforeValidator(_as_name), Field(pattern=r"^[A-Za-z0-9][A-Za-z0-9_.\-]*$")]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True, strict=True)
+
+
+class StepSettings(_Model):
+    """How a step runs (not how its units learn)."""
+
+    samplesToStop: int = Field(1000, ge=1, description="The step ends once every learning unit has "
+                               "this many new samples (accepted rollouts).")
+    maxRollouts: int | None = Field(None, ge=1, description="Hard stop in rollouts, accepted or not "
+                                    "(default 10 × samplesToStop), so a step that rejects everything ends.")
+    batchSize: int = Field(1, ge=1, description="Rollouts drawn from one policy and evaluated in "
+                           "parallel before training in order; 1 is the thesis.")
+    checkpointEvery: int = Field(100, ge=1, description="Rollouts between checkpoints (at batch boundaries).")
+    testEvery: int = Field(100, ge=0, description="Rollouts between learning-curve points: the mix's "
+                           "deterministic cost on a fixed test grid (0: no curve).")
+    testStates: int = Field(5, ge=1, description="Test-grid points per free state variable.")
+    maxFailedRollouts: int = Field(50, ge=0, description="Failed rollouts (task raised, NaN, "
+                                   "non-positive cost) tolerated in a step before the run stops.")
+
+
+STEP_SETTING_KEYS = frozenset(StepSettings.model_fields)
+# Set by the framework from a primitive's mapping and the step's ranges, never by hand.
+FRAMEWORK_UNIT_KEYS = frozenset({"numberStateVariables", "numberMetaParameters", "minStateValues",
+                                 "maxStateValues"})
+
+
+class TaskSpec(_Model):
+    performer: str = Field(description="A built-in task name or 'package.module:Class'.")
+    options: dict[str, Any] = Field(default_factory=dict, description="Keyword arguments of the task's constructor.")
+
+
+class PrimitiveSpec(_Model):
+    states: list[str] = Field(min_length=1, description="statesWrapperMapping: the states it reads.")
+    parameters: list[str] = Field(min_length=1, description="parametersWrapperMapping: the parameters it outputs.")
+
+
+class Hint(_Model):
+    state: dict[str, float] = Field(description="A value for each of the primitive's states.")
+    parameters: dict[str, float] = Field(description="The primitive's output (offsets from the task "
+                                         "defaults) for each of its parameters.")
+    cost: float = Field(gt=0, allow_inf_nan=False, description="The artificial cost: lower = trusted more.")
+
+
+class BranchSpec(_Model):
+    source: Name = Field(description="The primitive to branch.")
+    into: dict[Name, Union[Literal["all"], list[str]]] = Field(
+        min_length=1, description="New primitive -> its parameters (a column subset) or 'all' (a copy).")
+
+
+class MergeSpec(_Model):
+    sources: list[Name] = Field(min_length=2, description="Primitives to merge.")
+    into: Name = Field(description="The merged primitive.")
+    combine: str = Field("oplus", description="'oplus' (concatenate, add shared parameters) or "
+                         "'module:function'.")
+
+
+Range = Union[float, list[float]]
+
+
+class StepSpec(_Model):
+    after: list[Name] = Field(default_factory=list, description="Steps that must finish first; "
+                              "only their results are visible here.")
+    learn: list[Name] = Field(default_factory=list, description="Primitives learned (mutually if several).")
+    fixed: list[Name] = Field(default_factory=list, description="Primitives that take part without "
+                              "learning (partial learning).")
+    from_: dict[Name, Name] = Field(default_factory=dict, alias="from", description="Where a learned "
+                                    "primitive starts: 'zero', or the id of an ancestor step whose "
+                                    "version to continue (default: the latest in the ancestry, or zero).")
+    hints: dict[Name, list[Hint]] = Field(default_factory=dict, description="Given examples per learned primitive.")
+    ranges: dict[str, Range] = Field(default_factory=dict, description="State -> [low, high] drawn "
+                                     "uniformly, or a value it is pinned to (default: the task's range).")
+    settings: dict[str, Any] = Field(default_factory=dict, description="Unit settings and step keys "
+                                     "that override 'defaults' for this step.")
+    units: dict[Name, dict[str, Any]] = Field(default_factory=dict, description="Per learned primitive, "
+                                              "unit settings that override the step's.")
+    branch: BranchSpec | None = None
+    merge: MergeSpec | None = None
+    description: str = ""
+
+
+class StructureSpec(_Model):
+    name: Name | None = None
+    description: str = ""
+    seed: int = Field(0, ge=0, description="Root seed; every step, unit and rollout seed derives from it.")
+    task: TaskSpec
+    states: list[str] | None = Field(None, description="State variables used (default: the task's).")
+    parameters: list[str] | None = Field(None, description="Parameters learned (default: the task's); "
+                                         "others stay at their defaults.")
+    defaults: dict[str, Any] = Field(default_factory=dict, description="Settings shared by all steps.")
+    primitives: dict[Name, PrimitiveSpec] = Field(default_factory=dict)
+    combine: str = Field("oplus", description="How a step's mix combines outputs: 'oplus' or 'module:function'.")
+    steps: dict[Name, StepSpec] = Field(min_length=1)
+    result: list[Name] | None = Field(None, description="Primitives forming the final policy "
+                                      "(default: the mix of the last step).")

@@ -1,0 +1,246 @@
+"""One learning step in ask/tell form: the thesis' PrimitiveMixTrainingLoop.
+
+Per rollout (``batchSize`` of them per ask, all from the same policy):
+
+1. draw the state uniformly inside the step's ranges, from a generator seeded by
+   (root seed, step, rollout index), so no rollout depends on execution order;
+2. each learning unit draws its residual on its own states (mutual learning when several);
+   each fixed primitive answers deterministically (partial learning); combine; add the task
+   defaults;
+3. (the executor runs the rollouts);
+4. tell: in index order, every learning unit is trained with its own residual and the same cost;
+   a failed rollout trains nobody.
+
+The step ends at a batch boundary once every unit has ``samplesToStop`` new samples (or after
+``maxRollouts``); its units then close their rounds and become stored primitives.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+
+from f3l_cli.crkr import CrKRPlusPlus
+from f3l_cli.errors import RunDirError, TaskError
+from f3l_cli.execution.executor import Outcome
+from f3l_cli.f3l.mix import combine_outputs
+from f3l_cli.f3l.operations import new_unit
+from f3l_cli.f3l.primitive import Primitive
+from f3l_cli.f3l.structure import Plan, StepPlan
+
+CHECKPOINT_FORMAT = "f3l-step-checkpoint"
+CHECKPOINT_VERSION = 1
+ROLLOUT_STREAM, UNIT_STREAM = 0, 1
+
+
+def step_key(step_id: str) -> int:
+    """A stable integer for a step id, for SeedSequence spawn keys."""
+    return int.from_bytes(hashlib.sha256(step_id.encode()).digest()[:4], "little")
+
+
+def seed_sequence(root: int, step_id: str, stream: int, index: int) -> np.random.SeedSequence:
+    return np.random.SeedSequence(root, spawn_key=(step_key(step_id), stream, index))
+
+
+@dataclass(frozen=True)
+class Batch:
+    """Rollouts asked for together: their indices, states and what each unit drew."""
+
+    indices: tuple[int, ...]
+    states: np.ndarray  # (b, len(plan.states))
+    residuals: tuple[np.ndarray, ...]  # per learning unit, (b, g_u)
+    offsets: np.ndarray  # (b, len(plan.parameters)): the combined mix
+    jobs: tuple[tuple[tuple, tuple], ...]  # (task-order state, task-order absolute parameters)
+    test: bool = False
+
+
+class TaskFrame:
+    """Converts between the structure's names and the task's own state and parameter order."""
+
+    def __init__(self, plan: Plan):
+        self.plan = plan
+        space = dict(zip(plan.states, plan.space))
+        self._state_cols = [plan.states.index(s) if s in space else None for s in plan.task_states]
+        # task states the structure leaves out sit at the middle of their range
+        from f3l_cli.tasks.registry import task_class
+        task_space = task_class(plan.performer).state_space
+        self._fill = np.array([0.5 * (task_space[s][0] + task_space[s][1]) for s in plan.task_states])
+        self._param_cols = [plan.task_parameters.index(p) for p in plan.parameters]
+        self.defaults = np.array(plan.task_defaults)
+
+    def jobs(self, states: np.ndarray, offsets: np.ndarray) -> tuple[tuple[tuple, tuple], ...]:
+        out = []
+        for s, o in zip(states, offsets):
+            full_s = self._fill.copy()
+            for j, col in enumerate(self._state_cols):
+                if col is not None:
+                    full_s[j] = s[col]
+            params = self.defaults.copy()
+            params[self._param_cols] += o
+            out.append((tuple(float(v) for v in full_s), tuple(float(v) for v in params)))
+        return tuple(out)
+
+    def absolute(self, offsets: np.ndarray) -> np.ndarray:
+        """Structure-parameter values as the task runs them, (q, len(plan.parameters))."""
+        return self.defaults[self._param_cols] + offsets
+
+
+def test_grid(plan: Plan, step: StepPlan, points: int) -> np.ndarray:
+    """A fixed grid inside the step's ranges (pinned states stay pinned)."""
+    axes = [np.array([lo]) if lo == hi else np.linspace(lo, hi, points) for lo, hi in step.ranges]
+    return np.array(list(itertools.product(*axes)), dtype=float)
+
+
+class StepRun:
+    """The rollout loop of one learning step; all its state is in ``state_dict``."""
+
+    def __init__(self, plan: Plan, step: StepPlan, inputs: dict[str, Primitive], frame: TaskFrame,
+                 restore: tuple[dict, dict] | None = None):
+        self.plan, self.step, self.frame = plan, step, frame
+        self.settings = step.settings
+        self.max_rollouts = self.settings.maxRollouts or 10 * self.settings.samplesToStop
+        self.fixed = [inputs[name] for name, _ in step.fixed]
+        self.test_states = test_grid(plan, step, self.settings.testStates)
+        self._state_cols = [[plan.states.index(s) for s in self._signature(u.primitive)[0]] for u in step.learn]
+        self._outstanding_rng: list[dict] | None = None
+        if restore is None:
+            self.units: list[CrKRPlusPlus] = [
+                new_unit(u, inputs.get(u.primitive) if u.source else None,
+                         np.random.default_rng(seed_sequence(plan.seed, step.id, UNIT_STREAM, i)))
+                for i, u in enumerate(step.learn)]
+            self.rollouts = self.failed = self.rejected = 0
+            self.start_samples = [u.n_samples for u in self.units]
+            self.curve: list[list[float]] = []  # [rollouts, mean test cost, failed test rollouts]
+            self.next_test = 0 if self.settings.testEvery else None
+        else:
+            self._restore(*restore)
+
+    def _signature(self, name: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+        sig = self.plan.primitives[name]
+        return tuple(self.plan.states[i] for i in sig.states), tuple(self.plan.parameters[i] for i in sig.parameters)
+
+    # -- progress ----------------------------------------------------------------------------
+    @property
+    def new_samples(self) -> int:
+        return min(u.n_samples - s0 for u, s0 in zip(self.units, self.start_samples))
+
+    @property
+    def done(self) -> bool:
+        return self.new_samples >= self.settings.samplesToStop or self.rollouts >= self.max_rollouts
+
+    @property
+    def test_due(self) -> bool:
+        return self.next_test is not None and (self.rollouts >= self.next_test or
+                                               (self.done and (not self.curve or self.curve[-1][0] != self.rollouts)))
+
+    # -- ask ---------------------------------------------------------------------------------
+    def _mix(self, states: np.ndarray, residuals: list[np.ndarray] | None) -> np.ndarray:
+        outputs, mappings = [], []
+        for u, learned, cols in zip(self.units, self.step.learn, self._state_cols):
+            s = states[:, cols]
+            out = u.mean(s) if residuals is None else u.accumulated_mean(s)
+            outputs.append(out)
+            mappings.append(self._signature(learned.primitive)[1])
+        if residuals is not None:
+            outputs = [o + r for o, r in zip(outputs, residuals)]
+        for p in self.fixed:
+            outputs.append(p(states, self.plan.states))
+            mappings.append(p.parameters)
+        return combine_outputs(self.step.combine, outputs, mappings, self.plan.parameters)
+
+    def ask(self) -> Batch:
+        """The next batch of rollouts (call only when not done)."""
+        b = min(self.settings.batchSize, self.max_rollouts - self.rollouts)
+        indices = tuple(range(self.rollouts, self.rollouts + b))
+        states = np.array([self._draw_state(i) for i in indices])
+        self._outstanding_rng = [u.rng.bit_generator.state for u in self.units]
+        residuals = [u.sample_many(states[:, cols]) for u, cols in zip(self.units, self._state_cols)]
+        offsets = self._mix(states, residuals)
+        return Batch(indices, states, tuple(residuals), offsets, self.frame.jobs(states, offsets))
+
+    def _draw_state(self, index: int) -> np.ndarray:
+        rng = np.random.default_rng(seed_sequence(self.plan.seed, self.step.id, ROLLOUT_STREAM, index))
+        lows = np.array([lo for lo, _ in self.step.ranges])
+        highs = np.array([hi for _, hi in self.step.ranges])
+        return lows + (highs - lows) * rng.random(len(lows))
+
+    def test_batch(self) -> Batch:
+        """The deterministic mix on the fixed test grid (a learning-curve point)."""
+        offsets = self._mix(self.test_states, None)
+        return Batch(tuple(range(len(self.test_states))), self.test_states, (), offsets,
+                     self.frame.jobs(self.test_states, offsets), test=True)
+
+    # -- tell --------------------------------------------------------------------------------
+    def tell(self, batch: Batch, outcomes: list[Outcome]) -> list[dict]:
+        """Train on a batch in index order; returns one record per rollout."""
+        self._outstanding_rng = None
+        records = []
+        for j, (index, outcome) in enumerate(zip(batch.indices, outcomes)):
+            record = {"index": index, "cost": outcome.cost, "error": outcome.error, "units": {}}
+            if outcome.cost is None:
+                self.failed += 1
+                record["status"] = "failed"
+            else:
+                rejected = False
+                for u, learned, cols, res in zip(self.units, self.step.learn, self._state_cols, batch.residuals):
+                    r = u.train(batch.states[j, cols], res[j], outcome.cost)
+                    record["units"][learned.primitive] = {"accepted": r.accepted, "reason": r.reason,
+                                                          "standardized": r.standardized}
+                    rejected |= not r.accepted
+                self.rejected += rejected
+                record["status"] = "rejected" if rejected else "accepted"
+            records.append(record)
+            self.rollouts += 1
+        if self.failed > self.settings.maxFailedRollouts:
+            last = next((r["error"] for r in reversed(records) if r["error"]), "")
+            raise TaskError(f"step {self.step.id}: {self.failed} rollouts failed (more than "
+                            f"maxFailedRollouts={self.settings.maxFailedRollouts}); last: {last}")
+        return records
+
+    def tell_test(self, outcomes: list[Outcome]) -> list[float]:
+        costs = [o.cost for o in outcomes if o.cost is not None]
+        mean = float(np.mean(costs)) if costs else float("nan")
+        self.curve.append([self.rollouts, mean, len(outcomes) - len(costs)])
+        every = self.settings.testEvery
+        self.next_test = (self.rollouts // every + 1) * every
+        return [mean]
+
+    # -- results and checkpoints -------------------------------------------------------------
+    def finish(self) -> dict[str, Primitive]:
+        out = {}
+        for u, learned in zip(self.units, self.step.learn):
+            u.close_round()
+            states, params = self._signature(learned.primitive)
+            out[learned.primitive] = Primitive(learned.primitive, states, params, u.baseline())
+        return out
+
+    def state_dict(self) -> tuple[dict[str, np.ndarray], dict]:
+        """Units and counters; if a batch is in flight, as of before it was asked."""
+        arrays, metas = {}, []
+        for i, u in enumerate(self.units):
+            now = u.rng.bit_generator.state
+            if self._outstanding_rng is not None:
+                u.rng.bit_generator.state = self._outstanding_rng[i]
+            a, m = u.state_dict()
+            u.rng.bit_generator.state = now
+            arrays.update({f"unit{i}/{k}": v for k, v in a.items()})
+            metas.append(m)
+        meta = {"format": CHECKPOINT_FORMAT, "version": CHECKPOINT_VERSION, "step": self.step.id,
+                "units": metas, "rollouts": self.rollouts, "failed": self.failed, "rejected": self.rejected,
+                "start_samples": self.start_samples, "curve": self.curve, "next_test": self.next_test}
+        return arrays, meta
+
+    def _restore(self, arrays: dict, meta: dict) -> None:
+        if meta.get("format") != CHECKPOINT_FORMAT or meta.get("version") != CHECKPOINT_VERSION:
+            raise RunDirError(f"checkpoint of step {self.step.id} has format {meta.get('format')!r} "
+                              f"version {meta.get('version')}; this f3l reads version {CHECKPOINT_VERSION}")
+        self.units = []
+        for i, m in enumerate(meta["units"]):
+            prefix = f"unit{i}/"
+            self.units.append(CrKRPlusPlus.from_state_dict(
+                {k[len(prefix):]: v for k, v in arrays.items() if k.startswith(prefix)}, m))
+        self.rollouts, self.failed, self.rejected = meta["rollouts"], meta["failed"], meta["rejected"]
+        self.start_samples, self.curve, self.next_test = meta["start_samples"], meta["curve"], meta["next_test"]

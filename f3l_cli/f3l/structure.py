@@ -1,0 +1,649 @@
+"""From a YAML structure to a checked plan: names resolved, versions chosen, settings built.
+
+What is checked here (each error names the key path and line): unknown task, state, parameter,
+primitive or step names; a parameter no primitive maps; cycles in ``after``; a step that fixes
+or continues a primitive no ancestor produced; two unordered steps writing one primitive; ranges
+outside the task's space; unit and step settings of the wrong type or sign.
+
+Versions: a primitive's name in a step means its latest version among the step's ancestors (the
+steps reachable by ``after``). Because unordered steps never see each other's results, and never
+write the same primitive, independent branches give the same result whatever order they run in.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from pydantic import ValidationError
+
+from f3l_cli.crkr import UnitSettings
+from f3l_cli.errors import StructureError, TaskError
+from f3l_cli.f3l.schema import (FRAMEWORK_UNIT_KEYS, STEP_SETTING_KEYS, StepSettings, StepSpec,
+                                StructureSpec)
+from f3l_cli.f3l.yaml_source import Source, key_path, load_file, load_text
+from f3l_cli.tasks.registry import add_search_path, task_class
+
+ZERO = "zero"
+
+
+@dataclass(frozen=True)
+class Signature:
+    """Which states a primitive reads and which parameters it writes (indices into the plan)."""
+
+    states: tuple[int, ...]
+    parameters: tuple[int, ...]
+
+
+@dataclass(frozen=True)
+class Learned:
+    """One unit of a learning step: its primitive, where it starts, its settings, its hints."""
+
+    primitive: str
+    source: str | None  # step id whose version it continues; None = from zero
+    settings: UnitSettings
+    hints: tuple[np.ndarray, np.ndarray, np.ndarray] | None  # states, outputs, costs
+
+
+@dataclass(frozen=True)
+class StepPlan:
+    id: str
+    kind: str  # "learn", "branch" or "merge"
+    after: tuple[str, ...]
+    ancestors: frozenset[str]
+    learn: tuple[Learned, ...] = ()
+    fixed: tuple[tuple[str, str], ...] = ()  # (primitive, step id of its version)
+    ranges: tuple[tuple[float, float], ...] = ()  # per plan state; low == high pins it
+    settings: StepSettings = field(default_factory=StepSettings)
+    inputs: tuple[tuple[str, str], ...] = ()  # branch/merge: (primitive, version step id)
+    outputs: tuple[str, ...] = ()  # primitives this step writes
+    columns: dict[str, tuple[int, ...]] = field(default_factory=dict)  # branch: output -> source columns
+    combine: str = "oplus"  # merge / learn: the combining function
+
+    @property
+    def mix(self) -> tuple[tuple[str, str | None], ...]:
+        """(primitive, version) pairs of the step's mix; learned ones at their starting version."""
+        return tuple((u.primitive, u.source) for u in self.learn) + self.fixed
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A checked structure: everything the runner needs, nothing it has to look up again."""
+
+    name: str
+    seed: int
+    performer: str
+    task_options: dict
+    states: tuple[str, ...]
+    parameters: tuple[str, ...]
+    space: tuple[tuple[float, float], ...]  # per plan state
+    task_states: tuple[str, ...]  # the task's own order
+    task_parameters: tuple[str, ...]
+    task_defaults: tuple[float, ...]
+    primitives: dict[str, Signature]
+    combine: str
+    steps: tuple[StepPlan, ...]  # topological, ties in file order
+    result: tuple[tuple[str, str], ...]  # (primitive, version step id)
+    search_path: str | None = None
+
+    def step(self, step_id: str) -> StepPlan:
+        for s in self.steps:
+            if s.id == step_id:
+                return s
+        raise StructureError(f"no step {step_id!r}; steps: {', '.join(s.id for s in self.steps)}")
+
+    def resolved(self) -> dict:
+        """The structure with every default filled in (what the run directory stores)."""
+        def rng(r):
+            return r[0] if r[0] == r[1] else [r[0], r[1]]
+        steps = {}
+        for s in self.steps:
+            entry: dict[str, Any] = {"kind": s.kind, "after": list(s.after)}
+            if s.kind == "learn":
+                entry["learn"] = {u.primitive: {"from": u.source or ZERO, "settings": u.settings.camel(),
+                                                "hints": 0 if u.hints is None else int(len(u.hints[2]))}
+                                  for u in s.learn}
+                entry["fixed"] = {p: v for p, v in s.fixed}
+                entry["ranges"] = {n: rng(r) for n, r in zip(self.states, s.ranges)}
+                entry["settings"] = s.settings.model_dump()
+                entry["combine"] = s.combine
+            else:
+                entry["inputs"] = {p: v for p, v in s.inputs}
+                entry["outputs"] = list(s.outputs)
+                if s.kind == "branch":
+                    entry["columns"] = {k: [self.parameters[self.primitives[s.inputs[0][0]].parameters[i]]
+                                            for i in v] for k, v in s.columns.items()}
+                else:
+                    entry["combine"] = s.combine
+            steps[s.id] = entry
+        return {
+            "name": self.name, "seed": self.seed,
+            "task": {"performer": self.performer, "options": self.task_options},
+            "states": list(self.states), "parameters": list(self.parameters),
+            "space": {n: list(r) for n, r in zip(self.states, self.space)},
+            "primitives": {n: {"states": [self.states[i] for i in sig.states],
+                               "parameters": [self.parameters[i] for i in sig.parameters]}
+                           for n, sig in self.primitives.items()},
+            "combine": self.combine, "steps": steps,
+            "result": {p: v for p, v in self.result},
+        }
+
+
+class _Problems:
+    """Collects every problem with its place, then raises them together."""
+
+    def __init__(self, source: Source, overrides: dict[tuple, str]):
+        self.source, self.overrides, self.items = source, overrides, []
+
+    def add(self, path: tuple, message: str) -> None:
+        where = "--set" if tuple(path[: len(k)]) in self.overrides else None
+        for k in self.overrides:
+            if tuple(path[: len(k)]) == k:
+                where = f"--set {self.overrides[k]}"
+        place = where or self.source.where(path)
+        self.items.append(f"{place}: {key_path(path) or '(top level)'}: {message}")
+
+    def raise_if_any(self) -> None:
+        if self.items:
+            head = self.items[0] if len(self.items) == 1 else f"{len(self.items)} problems in the structure:\n  " + "\n  ".join(self.items)
+            raise StructureError(head)
+
+
+def _pydantic_message(err: dict) -> str:
+    if err["type"] == "extra_forbidden":
+        return "unknown key (check its spelling)"
+    if err["type"] == "missing":
+        return "required key is missing"
+    return err["msg"]
+
+
+def _loc_path(loc: tuple) -> tuple:
+    # pydantic adds union branch names ("list[float]", "literal['all']") to locs; drop them
+    return tuple(p for p in loc if not (isinstance(p, str) and ("[" in p or p in {"float", "int", "str"})))
+
+
+def apply_overrides(data: dict, assignments: list[str]) -> dict[tuple, str]:
+    """``--set a.b.c=value`` edits the parsed document in place; values parse as YAML."""
+    placed: dict[tuple, str] = {}
+    for text in assignments:
+        key, sep, raw = text.partition("=")
+        if not sep or not key.strip():
+            raise StructureError(f"--set {text!r}: expected dotted.key=value")
+        value = load_text(raw or '""', f"--set {key}").data if raw.strip() else None
+        parts = key.strip().split(".")
+        # step ids may contain dots (5.1): join parts after 'steps' greedily to a known id
+        if parts[0] == "steps" and isinstance(data.get("steps"), dict) and len(parts) > 2:
+            for j in range(len(parts) - 1, 1, -1):
+                candidate = ".".join(parts[1:j])
+                if candidate in data["steps"]:
+                    parts = ["steps", candidate, *parts[j:]]
+                    break
+        node = data
+        for part in parts[:-1]:
+            if not isinstance(node, dict):
+                raise StructureError(f"--set {text!r}: {part!r} is not inside a mapping")
+            node = node.setdefault(part, {})
+        if not isinstance(node, dict):
+            raise StructureError(f"--set {text!r}: cannot set a key inside a non-mapping")
+        node[parts[-1]] = value
+        placed[tuple(parts)] = text
+    return placed
+
+
+def compile_file(path: str | Path, overrides: list[str] = (), seed: int | None = None) -> Plan:
+    """Load, override, validate and compile a structure file."""
+    source = load_file(path)
+    return compile_source(source, overrides, seed, search_path=str(Path(path).resolve().parent))
+
+
+def compile_source(source: Source, overrides: list[str] = (), seed: int | None = None,
+                   search_path: str | None = None) -> Plan:
+    data = source.data
+    if not isinstance(data, dict):
+        raise StructureError(f"{source.name}: a structure is a mapping of keys (name, task, steps, ...), "
+                             f"got {type(data).__name__}")
+    placed = apply_overrides(data, list(overrides))
+    if seed is not None:
+        data["seed"] = seed
+    problems = _Problems(source, placed)
+    try:
+        spec = StructureSpec.model_validate(data)
+    except ValidationError as exc:
+        for err in exc.errors():
+            problems.add(_loc_path(err["loc"]), _pydantic_message(err))
+        problems.raise_if_any()
+    return _Compiler(spec, source, problems, search_path).plan()
+
+
+class _Compiler:
+    def __init__(self, spec: StructureSpec, source: Source, problems: _Problems, search_path: str | None):
+        self.spec, self.source, self.p, self.search_path = spec, source, problems, search_path
+        self._anc: dict[str, frozenset[str]] = {}  # step -> its ancestors, as steps are compiled
+        self._outputs: dict[str, tuple[str, ...]] = {}  # step -> primitives it writes
+
+    # -- the task and the name spaces ------------------------------------------------------
+    def _task(self):
+        if self.search_path:
+            add_search_path(self.search_path)
+        try:
+            cls = task_class(self.spec.task.performer)
+        except TaskError as exc:
+            self.p.add(("task", "performer"), str(exc))
+            self.p.raise_if_any()
+        return cls
+
+    def _names(self, given, known: list[str], path: tuple, what: str) -> list[str]:
+        if given is None:
+            return list(known)
+        out = []
+        for i, name in enumerate(given):
+            if name not in known:
+                self.p.add(path + (i,), f"unknown {what} {name!r}; the task has: {', '.join(known)}")
+            elif name in out:
+                self.p.add(path + (i,), f"{what} {name!r} listed twice")
+            else:
+                out.append(name)
+        return out
+
+    def plan(self) -> Plan:
+        spec = self.spec
+        cls = self._task()
+        task_states = list(cls.state_space)
+        task_params = list(cls.parameters)
+        states = self._names(spec.states, task_states, ("states",), "state")
+        params = self._names(spec.parameters, task_params, ("parameters",), "parameter")
+        space = tuple(tuple(float(b) for b in cls.state_space[s]) for s in states)
+        self.states, self.params, self.space = states, params, space
+        signatures = self._declared_primitives()
+        self.p.raise_if_any()
+        order = self._order()
+        self.p.raise_if_any()
+        ancestors = self._ancestors(order)
+        self._check_combine(spec.combine, ("combine",))
+        writers: dict[str, list[str]] = {}
+        plans: list[StepPlan] = []
+        for sid in order:
+            plans.append(self._step(sid, spec.steps[sid], ancestors[sid], signatures, writers))
+        self.p.raise_if_any()
+        self._check_writers(writers, ancestors)
+        mapped = {i for sig in signatures.values() for i in sig.parameters}
+        for i, name in enumerate(params):
+            if i not in mapped:
+                self.p.add(("parameters", i) if spec.parameters else ("primitives",),
+                           f"parameter {name!r} is not mapped by any primitive; map it or leave it "
+                           "out of 'parameters' (it then stays at the task's default)")
+        result = self._result(plans, writers, ancestors, order)
+        self.p.raise_if_any()
+        return Plan(
+            name=spec.name or Path(self.source.name).stem, seed=spec.seed,
+            performer=spec.task.performer, task_options=dict(spec.task.options),
+            states=tuple(states), parameters=tuple(params), space=space,
+            task_states=tuple(task_states), task_parameters=tuple(task_params),
+            task_defaults=tuple(float(v) for v in cls.parameters.values()),
+            primitives=signatures, combine=spec.combine, steps=tuple(plans), result=result,
+            search_path=self.search_path)
+
+    def _signature(self, st: list[str], pa: list[str], path: tuple) -> Signature | None:
+        ok = True
+        for i, s in enumerate(st):
+            if s not in self.states:
+                self.p.add(path + ("states", i), f"unknown state {s!r}; states: {', '.join(self.states)}")
+                ok = False
+        for i, q in enumerate(pa):
+            if q not in self.params:
+                self.p.add(path + ("parameters", i),
+                           f"unknown parameter {q!r}; parameters: {', '.join(self.params)}")
+                ok = False
+        for what, names in (("states", st), ("parameters", pa)):
+            if len(set(names)) != len(names):
+                self.p.add(path + (what,), f"a name is listed twice in {what}")
+                ok = False
+        if not ok:
+            return None
+        return Signature(tuple(self.states.index(s) for s in st), tuple(self.params.index(q) for q in pa))
+
+    def _declared_primitives(self) -> dict[str, Signature]:
+        out = {}
+        for name, prim in self.spec.primitives.items():
+            sig = self._signature(prim.states, prim.parameters, ("primitives", name))
+            if sig is not None:
+                out[name] = sig
+        return out
+
+    # -- the DAG ---------------------------------------------------------------------------
+    def _order(self) -> list[str]:
+        steps = self.spec.steps
+        ids = list(steps)
+        for sid, st in steps.items():
+            for i, dep in enumerate(st.after):
+                if dep not in steps:
+                    self.p.add(("steps", sid, "after", i), f"unknown step {dep!r}; steps: {', '.join(ids)}")
+                elif dep == sid:
+                    self.p.add(("steps", sid, "after", i), "a step cannot come after itself")
+        if self.p.items:
+            return []
+        order, state = [], {}
+
+        def visit(sid: str, trail: list[str]) -> None:
+            if state.get(sid) == "done":
+                return
+            if state.get(sid) == "open":
+                cycle = trail[trail.index(sid):] + [sid]
+                self.p.add(("steps", sid, "after"), "cycle in 'after': " + " -> ".join(cycle))
+                raise _Cycle
+            state[sid] = "open"
+            for dep in steps[sid].after:
+                visit(dep, trail + [sid])
+            state[sid] = "done"
+            order.append(sid)
+
+        try:
+            for sid in ids:
+                visit(sid, [])
+        except _Cycle:
+            return []
+        # a stable topological order: Kahn's algorithm, ready steps in file order
+        pending = {sid: set(steps[sid].after) for sid in ids}
+        out = []
+        while pending:
+            ready = [sid for sid in ids if sid in pending and not pending[sid]]
+            for sid in ready:
+                out.append(sid)
+                del pending[sid]
+            for deps in pending.values():
+                deps.difference_update(ready)
+        return out
+
+    def _ancestors(self, order: list[str]) -> dict[str, frozenset[str]]:
+        out: dict[str, frozenset[str]] = {}
+        for sid in order:
+            acc = set()
+            for dep in self.spec.steps[sid].after:
+                acc |= {dep} | out[dep]
+            out[sid] = frozenset(acc)
+        return out
+
+    # -- one step --------------------------------------------------------------------------
+    def _latest(self, name: str, ancestors: frozenset[str], writers: dict[str, list[str]]) -> str | None:
+        found = [w for w in writers.get(name, []) if w in ancestors]
+        if not found:
+            return None
+        # writers are ordered (checked later); the latest is the one all others precede
+        return max(found, key=lambda w: len(self._anc[w]))
+
+    def _step(self, sid: str, st: StepSpec, ancestors: frozenset[str], signatures: dict[str, Signature],
+              writers: dict[str, list[str]]) -> StepPlan:
+        self._anc[sid] = ancestors
+        path = ("steps", sid)
+        kinds = [k for k, v in (("learn", st.learn), ("branch", st.branch), ("merge", st.merge)) if v]
+        if len(kinds) != 1:
+            self.p.add(path, "a step does exactly one of: learn (a list of primitives), branch, merge"
+                       + (f"; this one has {', '.join(kinds)}" if kinds else ""))
+            return StepPlan(sid, "learn", tuple(st.after), ancestors)
+        kind = kinds[0]
+        if kind != "learn":
+            extra = [k for k in ("fixed", "from_", "hints", "ranges", "settings", "units")
+                     if getattr(st, k)]
+            for k in extra:
+                self.p.add(path + (k.rstrip("_"),), f"a {kind} step learns nothing; remove {k.rstrip('_')!r}")
+            return (self._branch if kind == "branch" else self._merge)(sid, st, ancestors, signatures, writers)
+        return self._learn(sid, st, ancestors, signatures, writers)
+
+    def _version(self, name: str, ancestors, writers, path: tuple, why: str) -> str | None:
+        version = self._latest(name, ancestors, writers)
+        if version is None:
+            elsewhere = writers.get(name)
+            hint = (f"; step(s) {', '.join(elsewhere)} produce it but are not ancestors: add them to 'after'"
+                    if elsewhere else "; no step produces it")
+            self.p.add(path, f"{why} {name!r} has no version in this step's ancestry{hint}")
+        return version
+
+    def _learn(self, sid, st: StepSpec, ancestors, signatures, writers) -> StepPlan:
+        path = ("steps", sid)
+        for field_name, names in (("learn", st.learn), ("fixed", st.fixed)):
+            for i, name in enumerate(names):
+                if name not in signatures:
+                    self.p.add(path + (field_name, i), f"unknown primitive {name!r}; primitives: "
+                               f"{', '.join(signatures) or '(none declared)'}")
+                elif names.index(name) != i:
+                    self.p.add(path + (field_name, i), f"primitive {name!r} listed twice")
+        both = set(st.learn) & set(st.fixed)
+        if both:
+            self.p.add(path + ("fixed",), f"{', '.join(sorted(both))} cannot be both learned and fixed")
+        for name in list(st.from_) + list(st.hints) + list(st.units):
+            if name not in st.learn:
+                key = "from" if name in st.from_ else ("hints" if name in st.hints else "units")
+                self.p.add(path + (key, name), f"{name!r} is not learned in this step")
+        ranges = self._ranges(st.ranges, path + ("ranges",))
+        merged = {**self.spec.defaults, **st.settings}
+        step_settings = self._step_settings(merged, sid)
+        learned, fixed = [], []
+        for i, name in enumerate(st.learn):
+            if name not in signatures:
+                continue
+            wanted = st.from_.get(name)
+            if wanted == ZERO:
+                source = None
+            elif wanted is not None:
+                if wanted not in ancestors or name not in self._outputs.get(wanted, ()):
+                    self.p.add(path + ("from", name), f"step {wanted!r} is not an ancestor that produces "
+                               f"{name!r}; use 'zero' or one of: "
+                               f"{', '.join(w for w in writers.get(name, []) if w in ancestors) or '(none)'}")
+                source = wanted
+            else:
+                source = self._latest(name, ancestors, writers)
+            sig = signatures[name]
+            unit = self._unit_settings({**merged, **st.units.get(name, {})}, sig, sid, name)
+            hints = self._hints(st.hints.get(name, []), sig, path + ("hints", name))
+            if unit is not None:
+                learned.append(Learned(name, source, unit, hints))
+        for i, name in enumerate(st.fixed):
+            if name in signatures:
+                v = self._version(name, ancestors, writers, path + ("fixed", i), "fixed primitive")
+                if v is not None:
+                    fixed.append((name, v))
+        outputs = tuple(st.learn)
+        self._record(sid, outputs, writers)
+        return StepPlan(sid, "learn", tuple(st.after), ancestors, tuple(learned), tuple(fixed),
+                        ranges, step_settings or StepSettings(), outputs=outputs, combine=self.spec.combine)
+
+    def _record(self, sid: str, outputs, writers) -> None:
+        self._outputs[sid] = tuple(outputs)
+        for name in outputs:
+            writers.setdefault(name, []).append(sid)
+
+    def _branch(self, sid, st: StepSpec, ancestors, signatures, writers) -> StepPlan:
+        path = ("steps", sid, "branch")
+        b = st.branch
+        if b.source not in signatures:
+            self.p.add(path + ("source",), f"unknown primitive {b.source!r}")
+            return StepPlan(sid, "branch", tuple(st.after), ancestors)
+        version = self._version(b.source, ancestors, writers, path + ("source",), "branched primitive")
+        src = signatures[b.source]
+        src_names = [self.params[i] for i in src.parameters]
+        columns = {}
+        for new, group in b.into.items():
+            names = src_names if group == "all" else group
+            bad = [q for q in names if q not in src_names]
+            if bad:
+                self.p.add(path + ("into", new), f"{', '.join(bad)} not among {b.source!r}'s parameters "
+                           f"({', '.join(src_names)})")
+                continue
+            if not names or len(set(names)) != len(names):
+                self.p.add(path + ("into", new), "give each parameter once, at least one")
+                continue
+            sig = Signature(src.states, tuple(self.params.index(q) for q in names))
+            self._declare(new, sig, signatures, path + ("into", new))
+            columns[new] = tuple(src_names.index(q) for q in names)
+        self._record(sid, tuple(b.into), writers)
+        return StepPlan(sid, "branch", tuple(st.after), ancestors, inputs=((b.source, version),) if version else (),
+                        outputs=tuple(b.into), columns=columns)
+
+    def _merge(self, sid, st: StepSpec, ancestors, signatures, writers) -> StepPlan:
+        path = ("steps", sid, "merge")
+        m = st.merge
+        inputs = []
+        for i, name in enumerate(m.sources):
+            if name not in signatures:
+                self.p.add(path + ("sources", i), f"unknown primitive {name!r}")
+                continue
+            v = self._version(name, ancestors, writers, path + ("sources", i), "merged primitive")
+            if v is not None:
+                inputs.append((name, v))
+        self._check_combine(m.combine, path + ("combine",))
+        known = [signatures[n] for n in m.sources if n in signatures]
+        sig = Signature(tuple(sorted({i for s in known for i in s.states})),
+                        tuple(sorted({i for s in known for i in s.parameters})))
+        self._declare(m.into, sig, signatures, path + ("into",))
+        self._record(sid, (m.into,), writers)
+        return StepPlan(sid, "merge", tuple(st.after), ancestors, inputs=tuple(inputs), outputs=(m.into,),
+                        combine=m.combine)
+
+    def _declare(self, name: str, sig: Signature, signatures: dict, path: tuple) -> None:
+        if name in signatures and signatures[name] != sig:
+            have = signatures[name]
+            self.p.add(path, f"{name!r} is declared with states {[self.states[i] for i in have.states]} "
+                       f"and parameters {[self.params[i] for i in have.parameters]}; this step would make "
+                       f"it {[self.states[i] for i in sig.states]} -> {[self.params[i] for i in sig.parameters]}")
+        signatures.setdefault(name, sig)
+
+    def _check_writers(self, writers: dict[str, list[str]], ancestors) -> None:
+        for name, ws in writers.items():
+            for i, a in enumerate(ws):
+                for b in ws[i + 1:]:
+                    if a not in ancestors[b] and b not in ancestors[a]:
+                        self.p.add(("steps", b), f"steps {a!r} and {b!r} both write {name!r} but neither "
+                                   "comes after the other; order them with 'after'")
+
+    def _result(self, plans: list[StepPlan], writers, ancestors, order) -> tuple[tuple[str, str], ...]:
+        def latest(name):
+            ws = writers.get(name, [])
+            return max(ws, key=lambda w: len(ancestors[w])) if ws else None
+        if self.spec.result is not None:
+            out = []
+            for i, name in enumerate(self.spec.result):
+                v = latest(name)
+                if v is None:
+                    self.p.add(("result", i), f"no step produces {name!r}")
+                else:
+                    out.append((name, v))
+            return tuple(out)
+        sinks = [s for s in plans if not any(s.id in o.after for o in plans)]
+        if len(sinks) != 1:
+            self.p.add(("result",), f"the structure ends in {len(sinks)} steps "
+                       f"({', '.join(s.id for s in sinks)}); say which primitives form the policy in 'result'")
+            return ()
+        last = sinks[0]
+        names = [n for n, _ in last.mix] if last.kind == "learn" else list(last.outputs)
+        return tuple((n, latest(n)) for n in names if latest(n))
+
+    # -- settings, ranges, hints -----------------------------------------------------------
+    def _place(self, key: str, sid: str, unit: str | None = None) -> tuple:
+        st = self.spec.steps[sid]
+        if unit is not None and key in st.units.get(unit, {}):
+            return ("steps", sid, "units", unit, key)
+        if key in st.settings:
+            return ("steps", sid, "settings", key)
+        return ("defaults", key)
+
+    def _step_settings(self, merged: dict, sid: str) -> StepSettings | None:
+        values = {k: v for k, v in merged.items() if k in STEP_SETTING_KEYS}
+        try:
+            return StepSettings.model_validate(values)
+        except ValidationError as exc:
+            for err in exc.errors():
+                self.p.add(self._place(str(err["loc"][0]), sid), _pydantic_message(err))
+            return None
+
+    def _unit_settings(self, merged: dict, sig: Signature, sid: str, name: str) -> UnitSettings | None:
+        values = {}
+        for k, v in merged.items():
+            if k in STEP_SETTING_KEYS:
+                continue
+            if k in FRAMEWORK_UNIT_KEYS:
+                self.p.add(self._place(k, sid, name), "set by the framework (from the primitive's "
+                           "mapping and the step's ranges); remove it")
+                continue
+            if isinstance(v, str) and v.strip().lower() in {"inf", "+inf", "infinity"}:
+                v = math.inf
+            values[k] = v
+        values["numberStateVariables"] = len(sig.states)
+        values["numberMetaParameters"] = len(sig.parameters)
+        try:
+            return UnitSettings.model_validate(values, strict=True)
+        except ValidationError as exc:
+            for err in exc.errors():
+                loc = err["loc"]
+                key = str(loc[0]) if loc else None
+                if key is None or err["type"] == "value_error":
+                    self.p.add(("steps", sid, "settings"), err["msg"].removeprefix("Value error, "))
+                elif err["type"] == "extra_forbidden":
+                    self.p.add(self._place(key, sid, name), "unknown setting; unit settings use the thesis' "
+                               "names (lambda, varianceMultiplier, kernelStdDev, ...) and step keys are "
+                               f"{', '.join(sorted(STEP_SETTING_KEYS))}")
+                else:
+                    self.p.add(self._place(key, sid, name), _pydantic_message(err))
+            return None
+
+    def _ranges(self, given: dict, path: tuple) -> tuple[tuple[float, float], ...]:
+        out = list(self.space)
+        for name, value in given.items():
+            if name not in self.states:
+                self.p.add(path + (name,), f"unknown state {name!r}; states: {', '.join(self.states)}")
+                continue
+            i = self.states.index(name)
+            low, high = self.space[i]
+            if isinstance(value, list):
+                if len(value) != 2 or not all(math.isfinite(v) for v in value) or value[0] > value[1]:
+                    self.p.add(path + (name,), f"a range is [low, high] with low <= high, got {value}")
+                    continue
+                r = (float(value[0]), float(value[1]))
+            else:
+                if not math.isfinite(value):
+                    self.p.add(path + (name,), f"a pinned state must be finite, got {value}")
+                    continue
+                r = (float(value), float(value))
+            if r[0] < low or r[1] > high:
+                self.p.add(path + (name,), f"{list(r) if r[0] != r[1] else r[0]} is outside the task's "
+                           f"range for {name!r}: [{low}, {high}]")
+                continue
+            out[i] = r
+        return tuple(out)
+
+    def _hints(self, hints, sig: Signature, path: tuple):
+        if not hints:
+            return None
+        s_names = [self.states[i] for i in sig.states]
+        p_names = [self.params[i] for i in sig.parameters]
+        S, P, C = [], [], []
+        for i, h in enumerate(hints):
+            if set(h.state) != set(s_names):
+                self.p.add(path + (i, "state"), f"give exactly the primitive's states: {', '.join(s_names)}")
+                continue
+            if set(h.parameters) != set(p_names):
+                self.p.add(path + (i, "parameters"), f"give exactly the primitive's parameters: {', '.join(p_names)}")
+                continue
+            S.append([h.state[n] for n in s_names])
+            P.append([h.parameters[n] for n in p_names])
+            C.append(h.cost)
+        if not S:
+            return None
+        return np.array(S, float), np.array(P, float), np.array(C, float)
+
+    def _check_combine(self, ref, path: tuple) -> None:
+        from f3l_cli.f3l.mix import combining_function  # a user function, checked where it is named
+        if not isinstance(ref, str):
+            self.p.add(path, "combine is 'oplus' or 'module:function'")
+            return
+        try:
+            combining_function(ref)
+        except (StructureError, TaskError) as exc:
+            self.p.add(path, str(exc))
+
+
+class _Cycle(Exception):
+    pass

@@ -1,0 +1,1 @@
+"""Reports on runs: inspection, grid evaluation, learning curves, plots and HTML."""

@@ -1,0 +1,243 @@
+"""The run directory: everything needed to understand, resume and reproduce a run.
+
+Layout::
+
+    RUN/
+      run.json            status (RUNNING, INTERRUPTED, FAILED, COMPLETED), times, host, seed,
+                          versions, git revision, command lines, resumes
+      structure.yaml      the structure as given (byte for byte)
+      resolved.json       the structure with every default filled in
+      recording.mcap      rollouts, learning-curve points, step events, final primitives
+      steps/ID/checkpoint.npz        the step's units and counters (latest; atomic)
+      steps/ID/result/step.json      written last: the step is COMPLETED when result/ exists
+      steps/ID/result/NAME.npz       the primitives the step produced
+      reports/            what ``f3l evaluate`` writes
+      lock                held (flock) while a process works in the directory
+
+Every file is written to a temporary name and renamed, so a kill at any moment leaves either
+the old or the new version. Nothing is pickled.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import fcntl
+import json
+import os
+import platform
+import secrets
+import shutil
+import socket
+import subprocess
+import sys
+from importlib import metadata
+from pathlib import Path
+
+from f3l_cli.errors import RunDirError
+from f3l_cli.f3l.primitive import Primitive, read_npz, write_npz
+
+RUN_FORMAT = "f3l-run"
+RUN_VERSION = 1
+PACKAGES = ("f3l-cli", "numpy", "scipy", "pydantic", "pyyaml", "mcap", "typer", "pybullet")
+
+
+def utc_now() -> str:
+    return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+
+
+def write_json(path: Path, data: dict) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w", encoding="utf-8") as f:
+        json.dump(data, f, indent=2, sort_keys=False, default=str)
+        f.write("\n")
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def read_json(path: Path) -> dict:
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise RunDirError(f"{path}: missing; is {path.parent} an f3l run directory?") from None
+    except (OSError, ValueError) as exc:
+        raise RunDirError(f"{path}: damaged ({exc})") from None
+
+
+def provenance() -> dict:
+    """Host, Python, package versions and the project's git revision."""
+    versions = {}
+    for name in PACKAGES:
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            versions[name] = None
+    root = Path(__file__).resolve().parents[2]
+    git = {"commit": None, "dirty": None}
+    try:
+        commit = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True,
+                                text=True, timeout=5)
+        if commit.returncode == 0:
+            status = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+                                    capture_output=True, text=True, timeout=5)
+            git = {"commit": commit.stdout.strip(), "dirty": bool(status.stdout.strip())}
+    except (OSError, subprocess.SubprocessError):
+        pass
+    return {"host": socket.gethostname(), "platform": platform.platform(), "python": sys.version.split()[0],
+            "packages": versions, "git": git}
+
+
+class RunDir:
+    """An open run directory; holds its lock while open."""
+
+    def __init__(self, path: Path):
+        self.path = Path(path)
+        self._lock_file = None
+
+    # -- paths -------------------------------------------------------------------------------
+    @property
+    def recording(self) -> Path:
+        return self.path / "recording.mcap"
+
+    def step_dir(self, step_id: str) -> Path:
+        return self.path / "steps" / step_id
+
+    def checkpoint_path(self, step_id: str) -> Path:
+        return self.step_dir(step_id) / "checkpoint.npz"
+
+    def result_dir(self, step_id: str) -> Path:
+        return self.step_dir(step_id) / "result"
+
+    @property
+    def reports(self) -> Path:
+        return self.path / "reports"
+
+    # -- creation and locking ----------------------------------------------------------------
+    @classmethod
+    def create(cls, name: str, *, out: Path | None = None, run_dir: Path | None = None) -> "RunDir":
+        """A new directory: ``run_dir`` if given (must be new or empty), else a fresh sortable
+        name under ``out``."""
+        if run_dir is not None:
+            path = Path(run_dir)
+            if path.exists() and not path.is_dir():
+                raise RunDirError(f"{path} exists and is not a directory")
+            if (path / "run.json").exists():
+                rd = cls(path)
+                rd.lock()  # refuses if a live process holds it
+                rd.unlock()
+                raise RunDirError(f"{path} already holds a run; continue it with `f3l resume {path}` "
+                                  "or choose another --run-dir")
+            if path.exists() and any(p.name != "lock" for p in path.iterdir()):
+                raise RunDirError(f"{path} is not empty; choose a new or empty --run-dir")
+        else:
+            stamp = _dt.datetime.now(_dt.timezone.utc).strftime("%Y%m%d-%H%M%S")
+            path = Path(out or "runs") / f"{name}-{stamp}-{secrets.token_hex(2)}"
+        try:
+            path.mkdir(parents=True, exist_ok=True)
+            (path / "steps").mkdir(exist_ok=True)
+        except OSError as exc:
+            raise RunDirError(f"cannot create {path}: {exc.strerror or exc}") from None
+        rd = cls(path)
+        rd.lock()
+        return rd
+
+    @classmethod
+    def open(cls, path: str | Path, lock: bool = True) -> "RunDir":
+        path = Path(path)
+        if not (path / "run.json").exists():
+            raise RunDirError(f"{path} is not an f3l run directory (no run.json)")
+        rd = cls(path)
+        info = rd.info()
+        if info.get("format") != RUN_FORMAT:
+            raise RunDirError(f"{path}/run.json is not an f3l run record")
+        if info.get("version") != RUN_VERSION:
+            raise RunDirError(f"{path} was written by run format version {info.get('version')}; "
+                              f"this f3l reads version {RUN_VERSION}")
+        if lock:
+            rd.lock()
+        return rd
+
+    def lock(self) -> None:
+        handle = open(self.path / "lock", "a+")
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            handle.seek(0)
+            holder = handle.read().strip() or "?"
+            handle.close()
+            raise RunDirError(f"{self.path} is busy: another f3l process (pid {holder}) is working in it") from None
+        handle.seek(0)
+        handle.truncate()
+        handle.write(str(os.getpid()))
+        handle.flush()
+        self._lock_file = handle
+
+    def unlock(self) -> None:
+        if self._lock_file is not None:
+            fcntl.flock(self._lock_file, fcntl.LOCK_UN)
+            self._lock_file.close()
+            self._lock_file = None
+
+    # -- records -----------------------------------------------------------------------------
+    def info(self) -> dict:
+        return read_json(self.path / "run.json")
+
+    def update_info(self, **changes) -> dict:
+        info = self.info()
+        info.update(changes)
+        write_json(self.path / "run.json", info)
+        return info
+
+    def start(self, structure_text: str, structure_name: str, resolved: dict, seed: int, overrides: list[str],
+              search_path: str | None, argv: list[str], workers: int) -> None:
+        (self.path / "structure.yaml").write_text(structure_text, encoding="utf-8")
+        write_json(self.path / "resolved.json", resolved)
+        write_json(self.path / "run.json", {
+            "format": RUN_FORMAT, "version": RUN_VERSION, "status": "RUNNING", "name": resolved["name"],
+            "structure": structure_name, "seed": seed, "overrides": overrides, "search_path": search_path,
+            "started": utc_now(), "stopped": None, "sessions": [{"argv": argv, "started": utc_now(),
+                                                                 "workers": workers, "pid": os.getpid()}],
+            "provenance": provenance(), "error": None})
+
+    def completed_steps(self) -> list[str]:
+        steps = self.path / "steps"
+        return sorted(p.name for p in steps.iterdir() if (p / "result" / "step.json").exists()) if steps.exists() else []
+
+    def write_result(self, step_id: str, primitives: dict[str, Primitive], summary: dict) -> None:
+        """Write a step's primitives, then rename the folder into place: completion is atomic."""
+        final = self.result_dir(step_id)
+        tmp = self.step_dir(step_id) / "result.tmp"
+        if tmp.exists():
+            shutil.rmtree(tmp)
+        tmp.mkdir(parents=True)
+        for name, prim in primitives.items():
+            prim.save(tmp / f"{name}.npz")
+        summary = {**summary, "primitives": {n: p.fingerprint() for n, p in primitives.items()}}
+        write_json(tmp / "step.json", summary)
+        os.replace(tmp, final)
+        _fsync_dir(final.parent)
+
+    def step_summary(self, step_id: str) -> dict:
+        return read_json(self.result_dir(step_id) / "step.json")
+
+    def primitive(self, step_id: str, name: str) -> Primitive:
+        return Primitive.load(self.result_dir(step_id) / f"{name}.npz")
+
+    def save_checkpoint(self, step_id: str, arrays: dict, meta: dict) -> None:
+        self.step_dir(step_id).mkdir(parents=True, exist_ok=True)
+        write_npz(self.checkpoint_path(step_id), arrays, meta)
+
+    def load_checkpoint(self, step_id: str) -> tuple[dict, dict] | None:
+        path = self.checkpoint_path(step_id)
+        return read_npz(path) if path.exists() else None
+
+
+def _fsync_dir(path: Path) -> None:
+    try:
+        fd = os.open(path, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)

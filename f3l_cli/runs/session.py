@@ -1,0 +1,93 @@
+"""Starting and resuming runs: the glue between a plan, its run directory, the recording, the
+executor and the signals. ``f3l run`` and ``f3l resume`` are thin wrappers around these."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from f3l_cli.errors import RunDirError
+from f3l_cli.execution.executor import TaskRef, make_executor
+from f3l_cli.f3l.runner import Interrupted, Runner, StopSignals, fingerprints, keep_for_resume
+from f3l_cli.f3l.structure import Plan, compile_file, compile_source
+from f3l_cli.f3l.yaml_source import load_text
+from f3l_cli.recording.run_log import RunRecorder, recorded
+from f3l_cli.runs.progress import StepProgress
+from f3l_cli.runs.rundir import RunDir, read_json, utc_now
+
+
+def start(structure: Path, *, out: Path | None, run_dir: Path | None, seed: int | None, workers: int,
+          overrides: list[str], argv: list[str], progress: bool | None = None) -> RunDir:
+    plan = compile_file(structure, overrides, seed)
+    rd = RunDir.create(plan.name, out=out, run_dir=run_dir)
+    rd.start(Path(structure).read_text(encoding="utf-8"), str(structure), plan.resolved(), plan.seed,
+             list(overrides), plan.search_path, argv, workers)
+    print(f"run directory: {rd.path}", file=sys.stderr, flush=True)
+    recorder = RunRecorder.create(rd.recording)
+    recorder.log.metadata("run", {"structure": str(structure), "seed": str(plan.seed),
+                                  "resolved": json.dumps(plan.resolved())})
+    _execute(plan, rd, workers, recorder, ({}, {}), progress)
+    return rd
+
+
+def load_plan(rd: RunDir) -> Plan:
+    """Recompile the stored structure exactly as the run did, refusing if it now compiles differently."""
+    info = rd.info()
+    text = (rd.path / "structure.yaml").read_text(encoding="utf-8")
+    plan = compile_source(load_text(text, info["structure"]), info.get("overrides", []), info["seed"],
+                          search_path=info.get("search_path"))
+    stored = read_json(rd.path / "resolved.json")
+    if json.loads(json.dumps(plan.resolved(), default=str)) != json.loads(json.dumps(stored, default=str)):
+        raise RunDirError(f"{rd.path}: this f3l compiles the stored structure differently from the one "
+                          "that started the run (package or task changed); refusing to mix the two")
+    return plan
+
+
+def resume(path: Path, *, workers: int, argv: list[str], progress: bool | None = None) -> RunDir:
+    rd = RunDir.open(path)
+    info = rd.info()
+    if info["status"] == "COMPLETED":
+        print(f"{rd.path}: already complete; nothing to resume", file=sys.stderr)
+        return rd
+    plan = load_plan(rd)
+    replay = recorded(rd.recording)
+    recorder = RunRecorder.reopen(rd.recording, keep_for_resume(rd))
+    sessions = info.get("sessions", []) + [{"argv": argv, "started": utc_now(), "workers": workers,
+                                            "resumed_from": info["status"]}]
+    rd.update_info(status="RUNNING", sessions=sessions, error=None)
+    print(f"resuming {rd.path} (was {info['status']}; completed steps: "
+          f"{', '.join(rd.completed_steps()) or 'none'})", file=sys.stderr, flush=True)
+    _execute(plan, rd, workers, recorder, replay, progress)
+    return rd
+
+
+def _execute(plan: Plan, rd: RunDir, workers: int, recorder: RunRecorder, replay, progress) -> None:
+    executor = None
+    status, error = "FAILED", None
+    try:
+        with StopSignals() as stop, StepProgress(progress) as bar:
+            executor = make_executor(TaskRef(plan.performer, plan.task_options, plan.search_path), workers)
+            runner = Runner(plan, rd, executor, recorder, replay, bar, stop)
+            runner.run()
+        status = "COMPLETED"
+        if runner.replayed:
+            print(f"replayed {runner.replayed} recorded rollouts", file=sys.stderr)
+    except Interrupted as exc:
+        status, error = "INTERRUPTED", str(exc)
+        exc.args = (f"{exc}; continue with: f3l resume {rd.path}",)
+        raise
+    except BaseException as exc:
+        error = f"{type(exc).__name__}: {exc}"
+        raise
+    finally:
+        if executor is not None:
+            executor.close()
+        try:
+            recorder.close()  # indexed even after an interruption; a resume rebuilds it anyway
+        finally:
+            rd.update_info(status=status, stopped=utc_now(), error=error)
+            rd.unlock()
+    prints = fingerprints(plan, rd)
+    print(f"completed {len(plan.steps)} steps; final policy: "
+          + ", ".join(f"{n} ({v['sha256'][:12]})" for n, v in prints.items()), file=sys.stderr)

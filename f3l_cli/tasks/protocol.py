@@ -1,0 +1,64 @@
+"""The task protocol (the thesis' PolicyPerformer) and its checker.
+
+A task is a class with two ordered class attributes and one method::
+
+    class MyTask:
+        state_space = {"s": (-1.0, 1.0)}        # name -> (low, high)
+        parameters = {"gain": 0.0, "bias": 0.0}  # name -> default value
+        def __init__(self, **options): ...
+        def cost(self, state, params) -> float:  # arrays in the declared orders; params absolute
+            ...
+
+The framework adds the mix's offsets to the defaults, so ``params`` are what the task runs.
+Costs must be finite and positive; anything else is recorded as a failed rollout.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Protocol
+
+import numpy as np
+
+from f3l_cli.errors import TaskError
+
+
+class Task(Protocol):
+    state_space: dict[str, tuple[float, float]]
+    parameters: dict[str, float]
+
+    def cost(self, state: np.ndarray, params: np.ndarray) -> float: ...
+
+
+def check_task_class(cls: type, label: str) -> None:
+    """Refuse a class that does not follow the protocol, saying what is wrong."""
+    space = getattr(cls, "state_space", None)
+    params = getattr(cls, "parameters", None)
+    if not isinstance(space, dict) or not space:
+        raise TaskError(f"task {label}: class attribute state_space must be a non-empty dict "
+                        "{name: (low, high)}")
+    for name, bounds in space.items():
+        try:
+            low, high = (float(b) for b in bounds)
+        except (TypeError, ValueError):
+            raise TaskError(f"task {label}: state_space[{name!r}] must be (low, high), got {bounds!r}") from None
+        if not (math.isfinite(low) and math.isfinite(high) and low < high):
+            raise TaskError(f"task {label}: state_space[{name!r}] needs finite low < high, got {bounds!r}")
+    if not isinstance(params, dict) or not params:
+        raise TaskError(f"task {label}: class attribute parameters must be a non-empty dict "
+                        "{name: default}")
+    for name, default in params.items():
+        if isinstance(default, bool) or not isinstance(default, (int, float)) or not math.isfinite(default):
+            raise TaskError(f"task {label}: parameters[{name!r}] must be a finite number, got {default!r}")
+    if not callable(getattr(cls, "cost", None)):
+        raise TaskError(f"task {label}: needs a method cost(state, params) -> float")
+
+
+def build_task(cls: type, options: dict[str, Any], label: str) -> Task:
+    """Instantiate with ``**options``; a constructor that refuses them becomes a TaskError."""
+    try:
+        return cls(**options)
+    except TypeError as exc:
+        raise TaskError(f"task {label}: options {sorted(options)} refused: {exc}") from None
+    except Exception as exc:  # user code: any failure to build is reported, not a traceback
+        raise TaskError(f"task {label}: could not be built: {type(exc).__name__}: {exc}") from None
