@@ -42,8 +42,16 @@ class GaussianKernel:
             raise SettingsError(f"kernelMultiplier must be a finite positive number, got {self.multiplier}")
 
     def gram(self, X: np.ndarray, Y: np.ndarray) -> np.ndarray:
-        # cdist computes each squared distance exactly (no |x|²+|y|²-2xy cancellation).
-        d2 = cdist(X, Y, "sqeuclidean")
+        # Squared distances pair by pair (no |x|²+|y|²-2xy cancellation); a single query row,
+        # the hot path of sampling and training, skips cdist's call overhead.
+        if X.shape[0] == 1:
+            diff = Y - X
+            d2 = np.einsum("ij,ij->i", diff, diff)[None, :]
+        elif Y.shape[0] == 1:
+            diff = X - Y
+            d2 = np.einsum("ij,ij->i", diff, diff)[:, None]
+        else:
+            d2 = cdist(X, Y, "sqeuclidean")
         d2 *= -0.5 / (self.std_dev * self.std_dev)
         np.exp(d2, out=d2)
         if self.multiplier != 1.0:

@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 from scipy.linalg import cho_factor, cho_solve, solve_triangular
-from scipy.linalg.blas import dtrsv
+from scipy.linalg.blas import dtpsv
 
 from f3l_cli.crkr.kernels import GaussianKernel, Kernel, kernel_from_dict
 from f3l_cli.crkr.settings import UnitSettings
@@ -98,46 +98,51 @@ class TrainResult:
 
 
 class _Factor:
-    """Lower Cholesky factor of K(S) + diag(λc), grown one sample at a time.
+    """Lower Cholesky factor L of K(S) + diag(λc), grown one sample (one row of L) at a time.
 
-    Stored in a preallocated Fortran-ordered capacity² array padded with the identity, so that
-    solves run on the whole array without slice copies; zero-padded right-hand sides solve to
-    zero in the padded rows.
+    Rows of L are stored one after another: that is exactly BLAS's packed column-major storage
+    of U = Lᵀ, so appending a sample is a contiguous write and ``dtpsv`` solves with the m
+    samples held so far, at O(m²), without copying a dense matrix.
     """
 
     def __init__(self, capacity: int):
-        self.L = np.asfortranarray(np.eye(capacity))
+        self.ap = np.zeros(capacity * (capacity + 1) // 2)
         self.m = 0
         self.jittered = 0  # pivots raised to the floor
 
     def grow(self, capacity: int) -> None:
-        L = np.asfortranarray(np.eye(capacity))
-        L[: self.m, : self.m] = self.L[: self.m, : self.m]
-        self.L = L
+        ap = np.zeros(capacity * (capacity + 1) // 2)
+        used = self.m * (self.m + 1) // 2
+        ap[:used] = self.ap[:used]
+        self.ap = ap
 
     def add(self, k_col: np.ndarray, diag_value: float, floor: float) -> tuple[np.ndarray, float]:
-        """Append the sample whose kernel column (padded to capacity) and diagonal are given."""
+        """Append the sample whose kernel column against the held samples, and diagonal, are given."""
         m = self.m
-        if m:
-            l = dtrsv(self.L, k_col, lower=1)[:m]
-            pivot2 = diag_value - float(l @ l)
-        else:
-            l = k_col[:0]
-            pivot2 = diag_value
+        l = self.solve(k_col)
+        pivot2 = diag_value - float(l @ l)
         if not pivot2 > floor:
             pivot2 = floor
             self.jittered += 1
         pivot = math.sqrt(pivot2)
-        self.L[m, :m] = l
-        self.L[m, m] = pivot
+        off = m * (m + 1) // 2
+        self.ap[off : off + m] = l
+        self.ap[off + m] = pivot
         self.m = m + 1
         return l, pivot
 
+    def dense(self) -> np.ndarray:
+        L = np.zeros((self.m, self.m))
+        L[np.tril_indices(self.m)] = self.ap[: self.m * (self.m + 1) // 2]
+        return L
+
     def solve(self, k: np.ndarray) -> np.ndarray:
-        """L⁻¹k for a padded vector (capacity,) or matrix (capacity, q)."""
+        """L⁻¹k for a vector (m,) or a matrix (m, q)."""
+        if self.m == 0:
+            return np.zeros(k.shape)
         if k.ndim == 1:
-            return dtrsv(self.L, k, lower=1)
-        return solve_triangular(self.L, k, lower=True, check_finite=False)
+            return dtpsv(self.m, self.ap, k, lower=0, trans=1)
+        return solve_triangular(self.dense(), k, lower=True, check_finite=False)
 
 
 class _Round:
@@ -178,11 +183,8 @@ class _Round:
             self.f_abs.grow(cap)
 
     def kernel_columns(self, Q: np.ndarray) -> np.ndarray:
-        """k(S, Q) zero-padded to (capacity, q)."""
-        K = np.zeros((self.capacity, Q.shape[0]))
-        if self.m:
-            K[: self.m] = self.kernel.gram(self.states[: self.m], Q)
-        return K
+        """k(S, Q) for the samples held, (m, q)."""
+        return self.kernel.gram(self.states[: self.m], Q)
 
     def add(self, s: np.ndarray, gamma: np.ndarray, lam: float, c_mean: float, c_abs: float, floor: float) -> None:
         if self.m == self.capacity:
@@ -193,7 +195,7 @@ class _Round:
         self.c_mean[m], self.c_abs[m] = c_mean, c_abs
         self.diag_mean[m], self.diag_abs[m] = kss + lam * c_mean, kss + lam * c_abs
         if not self.naive:
-            k_col = self.kernel_columns(s[None])[:, 0]
+            k_col = self.kernel.gram(self.states[:m], s[None])[:, 0]
             l, pivot = self.f_mean.add(k_col, self.diag_mean[m], floor)
             self.Z[m] = (gamma - l @ self.Z[:m]) / pivot
             if self.f_abs is not self.f_mean:
@@ -226,13 +228,14 @@ class _Round:
                 star = kss - np.einsum("ij,ij->j", K, cho_solve(fa, K, check_finite=False))
             return mean, star
         K = self.kernel_columns(Q)
-        V = self.f_mean.solve(K[:, 0] if q == 1 else K)
-        V = V.reshape(self.capacity, q)
-        mean = V.T @ self.Z
+        if q == 1:  # the hot path of sampling: vector solves and dot products
+            K = K[:, 0]
+        V = self.f_mean.solve(K)
+        mean = (V.T @ self.Z[: self.m]).reshape(q, -1)
         star = None
         if first_round:
-            W = V if self.f_abs is self.f_mean else self.f_abs.solve(K[:, 0] if q == 1 else K).reshape(self.capacity, q)
-            star = kss - np.einsum("ij,ij->j", W, W)
+            W = V if self.f_abs is self.f_mean else self.f_abs.solve(K)
+            star = kss - (W @ W if q == 1 else np.einsum("ij,ij->j", W, W))
         return mean, star
 
     def weights(self) -> np.ndarray:
@@ -240,7 +243,7 @@ class _Round:
         m = self.m
         if self.naive:
             return cho_solve(self._naive_factors()[0], self.gammas[:m], check_finite=False)
-        return solve_triangular(self.f_mean.L[:m, :m], self.Z[:m], lower=True, trans="T", check_finite=False)
+        return solve_triangular(self.f_mean.dense(), self.Z[:m], lower=True, trans="T", check_finite=False)
 
 
 def _cho(K: np.ndarray, diag: np.ndarray):
@@ -263,9 +266,7 @@ class _LastRound:
         self.factor = _Factor(states.shape[0])
         K = kernel.gram(states, states)
         for i in range(states.shape[0]):
-            col = np.zeros(states.shape[0])
-            col[:i] = K[:i, i]
-            self.factor.add(col, diag[i], floor)
+            self.factor.add(K[:i, i].copy(), diag[i], floor)
 
     @classmethod
     def from_round(cls, rnd: _Round) -> "_LastRound":
@@ -278,18 +279,16 @@ class _LastRound:
             last.cho = rnd._naive_factors()[1]
         else:
             last.factor = rnd.f_abs
-            if m < rnd.capacity:  # a round closed early (end of a step): shrink to its size
-                f = _Factor(m)
-                f.L[:, :] = rnd.f_abs.L[:m, :m]
-                f.m = m
-                last.factor = f
         return last
 
     def star_variance(self, Q: np.ndarray, kss: np.ndarray) -> np.ndarray:
         K = self.kernel.gram(self.states, Q)
         if self.naive:
             return kss - np.einsum("ij,ij->j", K, cho_solve(self.cho, K, check_finite=False))
-        W = self.factor.solve(K[:, 0] if Q.shape[0] == 1 else K).reshape(K.shape)
+        if Q.shape[0] == 1:
+            W = self.factor.solve(K[:, 0])
+            return kss - W @ W
+        W = self.factor.solve(K)
         return kss - np.einsum("ij,ij->j", W, W)
 
 
@@ -458,11 +457,13 @@ class CrKRPlusPlus:
         Q = self._states(state)
         if Q.shape[0] != 1:
             raise InputError(f"sample takes one state, got {Q.shape[0]}; use sample_many for several")
-        return self.sample_many(Q)[0]
+        return self._draw(Q)[0]
 
     def sample_many(self, states) -> np.ndarray:
         """One residual per row, all from the current policy (batched sampling), (q, g)."""
-        Q = self._states(states)
+        return self._draw(self._states(states))
+
+    def _draw(self, Q: np.ndarray) -> np.ndarray:
         mean, var = self._policy(Q)
         noise = self.rng.standard_normal(mean.shape)
         return mean + np.sqrt(var)[:, None] * noise
