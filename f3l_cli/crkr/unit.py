@@ -136,6 +136,11 @@ class _Factor:
         L[np.tril_indices(self.m)] = self.ap[: self.m * (self.m + 1) // 2]
         return L
 
+    def solve_transposed(self, Z: np.ndarray) -> np.ndarray:
+        """L⁻ᵀZ for Z (m, g), column by column on the packed factor (g is small)."""
+        cols = [dtpsv(self.m, self.ap, Z[:, j].copy(), lower=0, trans=0) for j in range(Z.shape[1])]
+        return np.stack(cols, axis=1)
+
     def solve(self, k: np.ndarray) -> np.ndarray:
         """L⁻¹k for a vector (m,) or a matrix (m, q)."""
         if self.m == 0:
@@ -243,7 +248,7 @@ class _Round:
         m = self.m
         if self.naive:
             return cho_solve(self._naive_factors()[0], self.gammas[:m], check_finite=False)
-        return solve_triangular(self.f_mean.dense(), self.Z[:m], lower=True, trans="T", check_finite=False)
+        return self.f_mean.solve_transposed(self.Z[:m])
 
 
 def _cho(K: np.ndarray, diag: np.ndarray):
