@@ -21,4 +21,4 @@ demo: $(VENV)/.installed
 	$(VENV)/bin/f3l bench crkr --problem triangular --rollouts 900 --split none --split 300 --repeats 2 --json runs/demo/bench.json --plots runs/demo
 
 bench: $(VENV)/.installed
-	$(VENV)/bin/python benchmarks/run_all.py
+	benchmarks/chapter3.sh
