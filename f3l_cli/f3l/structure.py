@@ -22,7 +22,7 @@ import numpy as np
 from pydantic import ValidationError
 
 from f3l_cli.crkr import UnitSettings
-from f3l_cli.errors import StructureError, TaskError
+from f3l_cli.errors import SettingsError, StructureError, TaskError
 from f3l_cli.f3l.schema import (FRAMEWORK_UNIT_KEYS, STEP_SETTING_KEYS, StepSettings, StepSpec,
                                 StructureSpec)
 from f3l_cli.f3l.yaml_source import Source, key_path, load_file, load_text
@@ -140,12 +140,14 @@ class _Problems:
         self.source, self.overrides, self.items = source, overrides, []
 
     def add(self, path: tuple, message: str) -> None:
-        where = "--set" if tuple(path[: len(k)]) in self.overrides else None
+        where = None
         for k in self.overrides:
             if tuple(path[: len(k)]) == k:
                 where = f"--set {self.overrides[k]}"
         place = where or self.source.where(path)
-        self.items.append(f"{place}: {key_path(path) or '(top level)'}: {message}")
+        item = f"{place}: {key_path(path) or '(top level)'}: {message}"
+        if item not in self.items:  # a bad default is met once per step
+            self.items.append(item)
 
     def raise_if_any(self) -> None:
         if self.items:
@@ -573,20 +575,28 @@ class _Compiler:
             values[k] = v
         values["numberStateVariables"] = len(sig.states)
         values["numberMetaParameters"] = len(sig.parameters)
+        ok = True
+        for key, value in values.items():
+            problem = _type_problem(key, value)
+            if problem:
+                self.p.add(self._place(key, sid, name), problem)
+                ok = False
+        if not ok:
+            return None
         try:
-            return UnitSettings.model_validate(values, strict=True)
-        except ValidationError as exc:
-            for err in exc.errors():
-                loc = err["loc"]
-                key = str(loc[0]) if loc else None
-                if key is None or err["type"] == "value_error":
-                    self.p.add(("steps", sid, "settings"), err["msg"].removeprefix("Value error, "))
-                elif err["type"] == "extra_forbidden":
-                    self.p.add(self._place(key, sid, name), "unknown setting; unit settings use the thesis' "
-                               "names (lambda, varianceMultiplier, kernelStdDev, ...) and step keys are "
+            return UnitSettings(**values)
+        except SettingsError as exc:
+            # the engine names each setting: "key: message; key: message"
+            for part in str(exc).split("; "):
+                key, sep, msg = part.partition(": ")
+                if sep and key in values:
+                    if "unknown setting" in msg:
+                        msg = ("unknown setting; unit settings use the thesis' names (lambda, "
+                               "varianceMultiplier, kernelStdDev, ...) and step keys are "
                                f"{', '.join(sorted(STEP_SETTING_KEYS))}")
+                    self.p.add(self._place(key, sid, name), msg)
                 else:
-                    self.p.add(self._place(key, sid, name), _pydantic_message(err))
+                    self.p.add(("steps", sid, "settings"), part.removeprefix("Value error, "))
             return None
 
     def _ranges(self, given: dict, path: tuple) -> tuple[tuple[float, float], ...]:
@@ -647,3 +657,20 @@ class _Compiler:
 
 class _Cycle(Exception):
     pass
+
+
+_ALIASES = {f.alias or n: f for n, f in UnitSettings.model_fields.items()}
+
+
+def _type_problem(key: str, value: Any) -> str | None:
+    """The engine's settings coerce strings to numbers; a structure file must not."""
+    field = _ALIASES.get(key)
+    if field is None:
+        return None
+    ann = field.annotation
+    if isinstance(value, bool) or isinstance(value, str):
+        wanted = {int: "an integer", float: "a number"}.get(ann)
+        return f"must be {wanted}, got {value!r}" if wanted else None
+    if ann is int and not isinstance(value, int):
+        return f"must be an integer, got {value!r}"
+    return None

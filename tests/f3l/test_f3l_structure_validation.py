@@ -1,0 +1,123 @@
+"""Broken structures are refused with the key path and line; good ones compile."""
+
+import textwrap
+
+import pytest
+
+from f3l_cli.errors import StructureError
+from f3l_cli.f3l.structure import compile_source
+from f3l_cli.f3l.yaml_source import load_text
+
+GOOD = """\
+name: t
+seed: 3
+task: {performer: synthetic_robot}
+defaults: {lambda: 150, agingFactor: 2.5e-5, samplesToStop: 50}
+primitives:
+  frontal: {states: [s_frontal], parameters: [O_hPitch, O_kPitch, O_aPitch, A_flexHip, A_flexKnee]}
+  lateral: {states: [s_lateral], parameters: [C_left_hPitch, C_left_kPitch, C_right_hPitch, C_right_kPitch, O_aRoll, A_balancingLeft, A_balancingRight]}
+steps:
+  "1": {learn: [frontal], ranges: {s_frontal: [-0.1, 0.1], s_lateral: 0}}
+  "2": {learn: [lateral]}
+  "3": {after: ["1", "2"], learn: [frontal], fixed: [lateral], settings: {varianceMultiplier: 2}}
+"""
+
+
+def compile_text(text, overrides=()):
+    return compile_source(load_text(textwrap.dedent(text), "s.yaml"), list(overrides))
+
+
+def refused(text, *fragments, overrides=()):
+    with pytest.raises(StructureError) as info:
+        compile_text(text, overrides)
+    message = str(info.value)
+    for fragment in fragments:
+        assert fragment in message, message
+    return message
+
+
+def test_good_structure_compiles_with_versions_and_numbers():
+    plan = compile_text(GOOD)
+    step3 = plan.step("3")
+    assert [(u.primitive, u.source) for u in step3.learn] == [("frontal", "1")]
+    assert step3.fixed == (("lateral", "2"),)
+    assert step3.learn[0].settings.aging_factor == 2.5e-5  # '2.5e-5' is a number, not a string
+    assert plan.step("1").ranges == ((-0.1, 0.1), (0.0, 0.0))
+    assert plan.step("2").ranges == ((-0.2, 0.2), (-0.2, 0.2))
+    assert [s.id for s in plan.steps] == ["1", "2", "3"]
+    assert dict(plan.result) == {"frontal": "3", "lateral": "2"}
+
+
+def test_unknown_key_names_its_path_and_line():
+    msg = refused(GOOD.replace("samplesToStop: 50}", "samplesToStop: 50, varianceMultipler: 3}"),
+                  "defaults.varianceMultipler", "unknown setting")
+    assert msg.startswith("s.yaml:4:")
+    refused(GOOD.replace('"2": {learn', '"2": {lern: [x], learn'), "s.yaml:10:", "steps.2.lern", "unknown key")
+
+
+def test_unknown_names():
+    refused(GOOD.replace("performer: synthetic_robot", "performer: nosuchtask"), "task.performer", "unknown task")
+    refused(GOOD.replace("[O_hPitch, O_kPitch", "[O_hPitchh, O_kPitch"), "primitives.frontal.parameters[0]",
+            "unknown parameter 'O_hPitchh'")
+    refused(GOOD.replace("fixed: [lateral]", "fixed: [lateal]"), "steps.3.fixed[0]", "unknown primitive")
+    refused(GOOD.replace('after: ["1", "2"]', 'after: ["1", "9"]'), "steps.3.after[1]", "unknown step '9'")
+    refused(GOOD.replace("s_lateral: 0}", "s_lat: 0}"), "steps.1.ranges.s_lat", "unknown state")
+
+
+def test_cycles_are_refused_with_the_cycle():
+    text = GOOD.replace('"1": {learn', '"1": {after: ["3"], learn')
+    refused(text, "cycle in 'after'", "->")
+
+
+def test_wrong_types_and_negative_settings():
+    refused(GOOD.replace("lambda: 150", "lambda: fast"), "defaults.lambda")
+    refused(GOOD.replace("varianceMultiplier: 2", "varianceMultiplier: -2"), "steps.3.settings.varianceMultiplier",
+            "greater than or equal to 0")
+    refused(GOOD.replace("samplesToStop: 50", "samplesToStop: -5"), "defaults.samplesToStop")
+    refused(GOOD.replace("samplesToStop: 50", "samplesToStop: '50'"), "defaults.samplesToStop")
+    refused(GOOD.replace("seed: 3", "seed: no"), "seed")  # YAML 1.1's no is a boolean, not a seed
+    refused(GOOD.replace('learn: [lateral]}', 'learn: lateral}'), "steps.2.learn", "valid list")
+    refused(GOOD.replace("lambda: 150", "lambda: 150, numberStateVariables: 2"), "defaults.numberStateVariables",
+            "set by the framework")
+
+
+def test_ranges_outside_the_task_space():
+    refused(GOOD.replace("[-0.1, 0.1]", "[-0.1, 0.5]"), "steps.1.ranges.s_frontal", "outside the task's range")
+    refused(GOOD.replace("s_lateral: 0}", "s_lateral: 3}"), "steps.1.ranges.s_lateral")
+    refused(GOOD.replace("[-0.1, 0.1]", "[0.1, -0.1]"), "low <= high")
+
+
+def test_dag_semantics():
+    # a fixed primitive needs a version among the ancestors
+    msg = refused(GOOD.replace('after: ["1", "2"]', 'after: ["1"]'), "steps.3.fixed[0]", "no version in this step's ancestry")
+    assert "not ancestors" in msg
+    # two unordered steps writing one primitive
+    refused(GOOD.replace('"2": {learn: [lateral]}', '"2": {learn: [lateral, frontal]}'),
+            "both write 'frontal'")
+    # a parameter nobody maps
+    refused(GOOD.replace("O_aRoll, ", ""), "'O_aRoll' is not mapped")
+    # a step that does nothing, or two things
+    refused(GOOD.replace('"2": {learn: [lateral]}', '"2": {}'), "steps.2", "exactly one of")
+
+
+def test_yaml_problems():
+    refused("a: [1, 2\nb: 3\n", "s.yaml:2:", "not valid YAML")
+    refused(GOOD.replace("seed: 3\n", "seed: 3\nseed: 4\n"), "s.yaml:3:", "duplicate key", "line 2")
+    refused("just a string\n", "a structure is a mapping")
+    refused("", "empty")
+    refused("task: !!python/object/apply:os.system [ls]\n", "not valid YAML")
+
+
+def test_overrides_use_dotted_keys_and_yaml_values():
+    plan = compile_text(GOOD, ["defaults.batchSize=4", "steps.3.settings.samplesToStop=7",
+                               "defaults.agingFactor=1e-3"])
+    assert plan.step("1").settings.batchSize == 4
+    assert plan.step("3").settings.samplesToStop == 7
+    assert plan.step("3").learn[0].settings.aging_factor == 1e-3
+    refused(GOOD, "--set defaults.lambda=-1", "defaults.lambda", overrides=["defaults.lambda=-1"])
+
+
+def test_many_problems_are_reported_together():
+    text = GOOD.replace("lambda: 150", "lambda: -1").replace("varianceMultiplier: 2", "kernelStdDev: 0")
+    msg = refused(text, "problems in the structure", "defaults.lambda", "steps.3.settings.kernelStdDev")
+    assert msg.count("\n") >= 2

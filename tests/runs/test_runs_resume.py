@@ -1,0 +1,147 @@
+"""Interrupting real `f3l run` processes (SIGINT, SIGTERM, kill -9) at many moments, then
+`f3l resume`: the final primitives are bit-identical to an uninterrupted run. And the worker
+count never changes a result."""
+
+import json
+import os
+import random
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+HERE = Path(__file__).parent
+STRUCTURE = HERE / "structure_small.yaml"
+LONGER = ["--set", "defaults.samplesToStop=900", "--set", "steps.6.settings.samplesToStop=300"]
+F3L = [sys.executable, "-m", "f3l_cli"]
+ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
+
+
+def f3l(*args, check=True, timeout=120):
+    proc = subprocess.run([*F3L, *map(str, args)], capture_output=True, text=True, env=ENV, timeout=timeout)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"f3l {' '.join(map(str, args))} exited {proc.returncode}:\n{proc.stderr}")
+    return proc
+
+
+def prints(run_dir):
+    info = json.loads(f3l("inspect", run_dir, "--json").stdout)
+    return {name: p["sha256"] for name, p in info["primitives"].items()}, info
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    run_dir = tmp_path_factory.mktemp("ref") / "run"
+    f3l("run", STRUCTURE, "--run-dir", run_dir, *LONGER)
+    fingerprints, info = prints(run_dir)
+    assert info["status"] == "COMPLETED" and len(fingerprints) == 3
+    return fingerprints
+
+
+def _wait_for(predicate, proc, timeout=60):
+    end = time.time() + timeout
+    while time.time() < end:
+        if predicate():
+            return True
+        if proc.poll() is not None:
+            return False
+        time.sleep(0.01)
+    raise AssertionError("timed out waiting for the run")
+
+
+def _moment(run_dir: Path, which: str):
+    """Predicates for moments in a run's life."""
+    steps = run_dir / "steps"
+    return {
+        "start": lambda: (run_dir / "recording.mcap").exists(),
+        "first checkpoint": lambda: any(steps.glob("*/checkpoint.npz")),
+        "step done": lambda: any(steps.glob("*/result/step.json")),
+        "step 3": lambda: (steps / "3" / "checkpoint.npz").exists(),
+        "step 6": lambda: (steps / "6").exists(),
+    }[which]
+
+
+def _interrupt(run_dir, sig, moment, delay, resume=False):
+    args = ["resume", run_dir] if resume else ["run", STRUCTURE, "--run-dir", run_dir, *LONGER]
+    proc = subprocess.Popen([*F3L, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+    if _wait_for(_moment(run_dir, moment), proc):
+        time.sleep(delay)
+        proc.send_signal(sig)
+    out, err = proc.communicate(timeout=60)
+    return proc.returncode, err
+
+
+@pytest.mark.parametrize("sig,moment,delay", [
+    (signal.SIGKILL, "start", 0.0),
+    (signal.SIGKILL, "first checkpoint", 0.013),
+    (signal.SIGKILL, "step done", 0.0),
+    (signal.SIGINT, "first checkpoint", 0.05),
+    (signal.SIGTERM, "step 3", 0.0),
+], ids=["kill9-at-start", "kill9-after-checkpoint", "kill9-after-a-step", "sigint", "sigterm-in-mutual-step"])
+def test_interrupt_then_resume_is_bit_identical(reference, tmp_path, sig, moment, delay):
+    run_dir = tmp_path / "run"
+    rc, err = _interrupt(run_dir, sig, moment, delay)
+    if rc == 0:
+        pytest.skip("the run finished before the signal arrived")  # the machine was too fast
+    if sig == signal.SIGKILL:
+        assert rc == -9
+    else:
+        assert rc == 130, err
+        assert f"f3l resume {run_dir}" in err and "Traceback" not in err
+        assert json.loads((run_dir / "run.json").read_text())["status"] == "INTERRUPTED"
+    f3l("resume", run_dir)
+    fingerprints, info = prints(run_dir)
+    assert fingerprints == reference
+    assert info["status"] == "COMPLETED" and info["recording"]["complete"]
+    # the recording holds each rollout exactly once, whatever was replayed
+    from f3l_cli.recording.mcap_io import read_messages
+    keys = [(m["step"], m["index"]) for t, _, m in read_messages(run_dir / "recording.mcap", ["/f3l/rollout"])]
+    assert len(keys) == len(set(keys))
+    assert sum(s.get("rollouts", 0) for s in info["steps"].values()) == len(keys)
+
+
+def test_repeated_kills_at_random_moments(reference, tmp_path):
+    """kill -9 the run and then each resume at random moments until one finishes."""
+    rng = random.Random(1234)
+    run_dir = tmp_path / "run"
+    rc, _ = _interrupt(run_dir, signal.SIGKILL, "start", rng.uniform(0.2, 1.5))
+    kills = int(rc == -9)
+    while rc != 0:
+        rc, err = _interrupt(run_dir, signal.SIGKILL, "start", rng.uniform(0.3, 1.2), resume=True)
+        assert rc in (0, -9), err
+        kills += rc == -9
+    assert kills >= 2
+    assert prints(run_dir)[0] == reference
+
+
+def test_workers_and_batches(tmp_path):
+    """--workers 1 and --workers 2 with batchSize 4 give identical primitives."""
+    got = []
+    for workers in (1, 2):
+        run_dir = tmp_path / f"w{workers}"
+        f3l("run", STRUCTURE, "--run-dir", run_dir, "--workers", workers, "--set", "defaults.batchSize=4")
+        got.append(prints(run_dir)[0])
+    assert got[0] == got[1]
+    serial = tmp_path / "b1"
+    f3l("run", STRUCTURE, "--run-dir", serial)
+    assert prints(serial)[0] != got[0]  # batchSize is part of the config: it does change results
+
+
+def test_second_run_into_a_run_directory_is_refused(tmp_path):
+    run_dir = tmp_path / "run"
+    proc = subprocess.Popen([*F3L, "run", str(STRUCTURE), "--run-dir", str(run_dir), *LONGER],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+    try:
+        _wait_for(_moment(run_dir, "first checkpoint"), proc)
+        second = f3l("run", STRUCTURE, "--run-dir", run_dir, check=False)
+        assert second.returncode != 0 and "busy" in second.stderr and "Traceback" not in second.stderr
+        resume = f3l("resume", run_dir, check=False)
+        assert resume.returncode != 0 and "busy" in resume.stderr
+    finally:
+        proc.wait(timeout=60)
+    assert proc.returncode == 0
+    again = f3l("run", STRUCTURE, "--run-dir", run_dir, check=False)
+    assert again.returncode != 0 and "already holds a run" in again.stderr
