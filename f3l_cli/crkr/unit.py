@@ -269,9 +269,8 @@ class _LastRound:
             self.cho = _cho(kernel.gram(states, states), diag)
             return
         self.factor = _Factor(states.shape[0])
-        K = kernel.gram(states, states)
-        for i in range(states.shape[0]):
-            self.factor.add(K[:i, i].copy(), diag[i], floor)
+        for i in range(states.shape[0]):  # the same kernel calls as a round growing: bit-identical
+            self.factor.add(kernel.gram(states[:i], states[i][None])[:, 0], diag[i], floor)
 
     @classmethod
     def from_round(cls, rnd: _Round) -> "_LastRound":

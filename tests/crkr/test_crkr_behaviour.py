@@ -92,7 +92,7 @@ def test_sample_many_is_consecutive_samples():
 def _drive(unit, rng, n):
     out = []
     for _ in range(n):
-        s = rng.uniform(-1, 1, 2)
+        s = rng.uniform(-1, 1, 3)
         res = unit.sample(s)
         out.append(res)
         cost = float(np.sum((unit.accumulated_mean(s)[0] + res - np.sin(3 * s[0])) ** 2)) + 1e-3
@@ -102,7 +102,7 @@ def _drive(unit, rng, n):
 
 @pytest.mark.parametrize("cls", [CrKRPlusPlus, CrKR])
 def test_saved_unit_continues_bit_identically(tmp_path, cls):
-    st = UnitSettings(numberStateVariables=2, numberMetaParameters=2, kernelStdDev=0.4, rolloutsPerRun=40,
+    st = UnitSettings(numberStateVariables=3, numberMetaParameters=2, kernelStdDev=0.6, rolloutsPerRun=40,
                       standardizePoolSize=30, numberTryoutsConsideredWhenStandardizing=5, agingFactor=1e-3,
                       minimumVariance=1e-4, maximumCost=3.0)
     reference = cls(st, seed=3)
@@ -113,7 +113,7 @@ def test_saved_unit_continues_bit_identically(tmp_path, cls):
     rng_copy = np.random.Generator(np.random.PCG64())
     rng_copy.bit_generator.state = rng_ref.bit_generator.state
     np.testing.assert_array_equal(_drive(loaded, rng_copy, 60), _drive(reference, rng_ref, 60))
-    Q = np.random.default_rng(5).uniform(-1, 1, (6, 2))
+    Q = np.random.default_rng(5).uniform(-1, 1, (6, 3))
     np.testing.assert_array_equal(loaded.mean(Q), reference.mean(Q))
     np.testing.assert_array_equal(loaded.variance(Q), reference.variance(Q))
     assert (loaded.n_samples, loaded.n_rollouts) == (reference.n_samples, reference.n_rollouts)
