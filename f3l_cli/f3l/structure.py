@@ -26,6 +26,7 @@ from f3l_cli.errors import SettingsError, StructureError, TaskError
 from f3l_cli.f3l.schema import (FRAMEWORK_UNIT_KEYS, STEP_SETTING_KEYS, StepSettings, StepSpec,
                                 StructureSpec)
 from f3l_cli.f3l.yaml_source import Source, key_path, load_file, load_text
+from f3l_cli.tasks.protocol import build_task
 from f3l_cli.tasks.registry import add_search_path, task_class
 
 ZERO = "zero"
@@ -235,6 +236,11 @@ class _Compiler:
             cls = task_class(self.spec.task.performer)
         except TaskError as exc:
             self.p.add(("task", "performer"), str(exc))
+            self.p.raise_if_any()
+        try:  # constructors only check their options; a bad one is a structure error
+            build_task(cls, dict(self.spec.task.options), self.spec.task.performer)
+        except TaskError as exc:
+            self.p.add(("task", "options"), str(exc))
             self.p.raise_if_any()
         return cls
 

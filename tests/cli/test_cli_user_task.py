@@ -1,0 +1,147 @@
+"""The CLI as a user runs it: their own task and structure in a folder outside the package."""
+
+import csv
+import json
+import os
+import subprocess
+import sys
+import textwrap
+
+import pytest
+
+F3L = [sys.executable, "-m", "f3l_cli"]
+ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
+
+TASK = '''
+import math
+import numpy as np
+
+class Reach:
+    """Reach a target that moves with the state; cost 0.05 + squared error."""
+    state_space = {"s": (-1.0, 1.0), "w": (0.0, 2.0)}
+    parameters = {"a": 0.5, "b": -0.2}
+
+    def __init__(self, scale=1.0):
+        self.scale = scale
+
+    def cost(self, state, params):
+        s, w = state
+        target = np.array([0.5 + math.sin(2.0 * s) * w, -0.2 + 0.6 * s * s])
+        return 0.05 + self.scale * float(np.sum((params - target) ** 2))
+
+
+class Faulty(Reach):
+    """Raises for some states, returns NaN for others."""
+    def cost(self, state, params):
+        if state[0] > 0.9:
+            raise RuntimeError("simulator exploded")
+        if state[0] < -0.9:
+            return float("nan")
+        return super().cost(state, params)
+'''
+
+STRUCTURE = '''
+name: reach
+seed: 5
+task: {performer: "mytask:Reach", options: {scale: 1.0}}
+defaults: {lambda: 2.0, kernelStdDev: 0.3, varianceMultiplier: 0.3, minimumVariance: 1e-3,
+           agingFactor: 1e-3, rolloutsPerRun: 100, testEvery: 100}
+primitives:
+  amplitude: {states: [s, w], parameters: [a]}
+  bowl: {states: [s], parameters: [b]}
+steps:
+  "1": {learn: [amplitude, bowl], settings: {samplesToStop: 600}}
+'''
+
+
+def f3l(*args, cwd, check=True):
+    proc = subprocess.run([*F3L, *map(str, args)], capture_output=True, text=True, env=ENV, cwd=cwd, timeout=120)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"f3l {args} exited {proc.returncode}:\n{proc.stderr}")
+    return proc
+
+
+@pytest.fixture
+def project(tmp_path):
+    folder = tmp_path / "my_project"
+    folder.mkdir()
+    (folder / "mytask.py").write_text(TASK)
+    (folder / "reach.yaml").write_text(STRUCTURE)
+    elsewhere = tmp_path / "somewhere_else"  # run from another folder: the import must still work
+    elsewhere.mkdir()
+    return folder, elsewhere
+
+
+def test_user_task_learns_and_evaluate_shows_it(project):
+    folder, cwd = project
+    run = f3l("run", folder / "reach.yaml", "--out", cwd / "runs", cwd=cwd)
+    run_dir = run.stdout.strip().splitlines()[-1]
+    assert "Traceback" not in run.stderr
+    ev = f3l("evaluate", run_dir, "--grid", "s=-1:1:9", "--grid", "w=0:2:5", "--json", cwd / "e.json", cwd=cwd)
+    report = json.loads((cwd / "e.json").read_text())
+    assert len(report["cells"]) == 45
+    assert set(report["cells"][0]) >= {"state", "cost", "baseline_cost"}
+    assert report["mean_cost"] <= 0.5 * report["baseline_mean_cost"], report
+    folder_out = ev.stdout.strip()
+    for name in ("grid.json", "grid.csv", "heatmap.png", "curves.png", "report.html"):
+        assert (os.path.getsize(os.path.join(folder_out, name)) > 0)
+    with open(os.path.join(folder_out, "grid.csv")) as f:
+        assert len(list(csv.reader(f))) == 46
+    html = open(os.path.join(folder_out, "report.html")).read()
+    assert "data:image/png;base64," in html and "<script src" not in html  # self-contained
+    assert "mean cost" in ev.stderr  # the terminal table
+    assert report["curves"]["1"][0][0] == 0 and len(report["curves"]["1"]) >= 6
+
+
+def test_faulty_task_records_failures_and_keeps_learning(project):
+    folder, cwd = project
+    (folder / "faulty.yaml").write_text(STRUCTURE.replace("mytask:Reach", "mytask:Faulty")
+                                        .replace("{learn: [amplitude, bowl],", "{learn: [amplitude, bowl], ranges: {s: [-1, 1]},"))
+    run = f3l("run", folder / "faulty.yaml", "--run-dir", cwd / "run", "--set", "defaults.maxFailedRollouts=1000", cwd=cwd)
+    info = json.loads(f3l("inspect", cwd / "run", "--json", cwd=cwd).stdout)
+    step = info["steps"]["1"]
+    assert step["failed"] > 0 and step["status"] == "COMPLETED"
+    from f3l_cli.recording.mcap_io import read_messages
+    failed = [m for _, _, m in read_messages(cwd / "run" / "recording.mcap", ["/f3l/rollout"]) if m["status"] == "failed"]
+    assert len(failed) == step["failed"]
+    assert {m["error"].split(":")[0] for m in failed} == {"task raised RuntimeError", "task returned a non-finite cost (nan)"}
+    assert all(m["cost"] is None for m in failed)
+    assert "Traceback" not in run.stderr
+    # too many failures stop the run with a message, keeping the checkpoint
+    bad = f3l("run", folder / "faulty.yaml", "--run-dir", cwd / "run2", "--set", "defaults.maxFailedRollouts=3", cwd=cwd,
+              check=False)
+    assert bad.returncode == 1 and "maxFailedRollouts=3" in bad.stderr and "Traceback" not in bad.stderr
+    assert json.loads((cwd / "run2" / "run.json").read_text())["status"] == "FAILED"
+
+
+@pytest.mark.parametrize("edit,fragment", [
+    (("samplesToStop: 600", "samplesToStop: 600, lambdaa: 1"), "steps.1.settings.lambdaa: unknown setting"),
+    (("mytask:Reach", "mytask:Nope"), "has no 'Nope'"),
+    (("mytask:Reach", "nosuchmodule:Reach"), "cannot import 'nosuchmodule'"),
+    (("{scale: 1.0}", "{scael: 1.0}"), "options ['scael'] refused"),
+    (("parameters: [b]", "parameters: [c]"), "primitives.bowl.parameters[0]: unknown parameter 'c'"),
+    (('"1": {learn', '"1": {after: ["1"], learn'), "cannot come after itself"),
+    (("samplesToStop: 600", "samplesToStop: 600.5"), "steps.1.settings.samplesToStop"),
+    (("kernelStdDev: 0.3", "kernelStdDev: -0.3"), "defaults.kernelStdDev"),
+    (("{learn: [amplitude, bowl],", "{learn: [amplitude, bowl], ranges: {w: [0, 3]},"), "outside the task's range"),
+    (("seed: 5", "seed: 5\nseed: 6"), "duplicate key"),
+    (("name: reach", "name: [reach"), "not valid YAML"),
+])
+def test_broken_structures_are_refused_without_traceback(project, edit, fragment):
+    folder, cwd = project
+    (folder / "broken.yaml").write_text(STRUCTURE.replace(*edit))
+    for extra in ([], ["--out", cwd / "runs"]):
+        command = "run" if extra else "validate"
+        proc = f3l(command, folder / "broken.yaml", *extra, cwd=cwd, check=False)
+        assert proc.returncode != 0 and fragment in proc.stderr, proc.stderr
+        assert "Traceback" not in proc.stderr and proc.stderr.startswith("error: ")
+    assert not (cwd / "runs").exists()  # nothing half-created
+
+
+def test_graph_and_validate_outputs(project):
+    folder, cwd = project
+    assert "ok (1 steps" in f3l("validate", folder / "reach.yaml", cwd=cwd).stdout
+    mermaid = f3l("graph", folder / "reach.yaml", "--format", "mermaid", cwd=cwd).stdout
+    assert mermaid.startswith("flowchart TD") and "mutual learn amplitude + bowl" in mermaid
+    resolved = json.loads(f3l("validate", folder / "reach.yaml", "--resolved", cwd=cwd).stdout)
+    assert resolved["steps"]["1"]["learn"]["bowl"]["settings"]["lambda"] == 2.0
