@@ -1,5 +1,210 @@
-"""Placeholder until this command group lands."""
+"""`f3l walk`: one DARwIn-OP episode in PyBullet, with its JSON summary, plot and MCAP telemetry.
+
+The summary JSON goes to stdout (and to --json); progress and notes go to stderr.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from f3l_cli.errors import InputError
 
 
-def register(app):
-    return None
+def _parse_params(items: list[str]) -> dict[str, float]:
+    from f3l_cli.sim.defaults import DEFAULTS
+
+    out = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        name = name.strip()
+        if not sep:
+            raise InputError(f"--param {item!r}: expected NAME=VALUE")
+        if name not in DEFAULTS:
+            raise InputError(f"--param {name!r}: unknown parameter; known: {', '.join(DEFAULTS)}")
+        try:
+            number = float(value)
+        except ValueError:
+            raise InputError(f"--param {item!r}: {value!r} is not a number") from None
+        if not math.isfinite(number):
+            raise InputError(f"--param {item!r}: the value must be finite")
+        out[name] = number
+    return out
+
+
+def _parse_heading(text: str):
+    """'30' (degrees) or a schedule 'T:DEG,T:DEG,...' (start time s : goal deg)."""
+    from f3l_cli.sim.episode import constant_heading, heading_schedule
+
+    try:
+        if ":" not in text:
+            return constant_heading(float(text)), text
+        points = []
+        for part in text.split(","):
+            t, deg = part.split(":")
+            points.append((float(t), float(deg)))
+    except ValueError:
+        raise InputError(f"--heading-goal {text!r}: expected DEG or T:DEG,T:DEG,... (seconds:degrees)") from None
+    if any(not (math.isfinite(t) and math.isfinite(d)) or t < 0 for t, d in points):
+        raise InputError(f"--heading-goal {text!r}: times must be ≥ 0 and values finite")
+    return heading_schedule(points), text
+
+
+def _parse_pivot(text: str):
+    try:
+        x, y = (float(v) for v in text.split(","))
+    except ValueError:
+        raise InputError(f"--pivot {text!r}: expected X,Y in metres") from None
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise InputError("--pivot must be finite")
+    return x, y
+
+
+def plot_walk(result, path: Path, *, title: str, pivot=None) -> None:
+    """The torso's ground track (Figs. 5.14, 5.15, 5.18) and the heading against its goal."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.5))
+    ax.plot(result.track[:, 0], result.track[:, 1], lw=1.2, label="torso track")
+    ax.plot(*result.track[0], "go", label="start")
+    ax.plot(*result.track[-1], "rx" if result.fell else "ks", label="fall" if result.fell else "end")
+    if pivot is not None:
+        ax.plot(*pivot, "k+", ms=12, label="pivot")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x (m, intended direction at 0°)")
+    ax.set_ylabel("y (m, left)")
+    ax.legend(loc="best", fontsize=8)
+    ax.grid(alpha=0.3)
+    bx.plot(result.times, [math.degrees(h) for h in result.headings], label="heading θ")
+    bx.plot(result.times, [math.degrees(g) for g in result.goals], "--", label="goal θ_goal")
+    bx.plot(result.times, result.a_turn, ":", label="A_turn (deg)")
+    bx.set_xlabel("time (s)")
+    bx.set_ylabel("degrees")
+    bx.legend(loc="best", fontsize=8)
+    bx.grid(alpha=0.3)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def walk(
+    s_frontal: float = typer.Option(0.0, "--s-frontal", help="Frontal slope (rad); < 0 walks uphill."),
+    s_lateral: float = typer.Option(0.0, "--s-lateral", help="Lateral slope (rad); < 0: ground higher on the right."),
+    duration: Optional[float] = typer.Option(None, "--duration", help="Episode length (s); default fade + hold."),
+    fade: float = typer.Option(67.0, "--fade", help="Seconds over which slopes and parameters fade in."),
+    hold: float = typer.Option(33.0, "--hold", help="Seconds held at the targets after the fade."),
+    param: list[str] = typer.Option([], "--param", help="NAME=VALUE, absolute target of a controller parameter (repeatable)."),
+    no_direction_feedback: bool = typer.Option(False, "--no-direction-feedback"),
+    no_ankle_feedback: bool = typer.Option(False, "--no-ankle-feedback", help="Switch off ankle pitch and roll feedback."),
+    heading_goal: Optional[str] = typer.Option(None, "--heading-goal", help="Goal heading in degrees, or a schedule T:DEG,T:DEG,..."),
+    pivot: Optional[str] = typer.Option(None, "--pivot", help="X,Y: walk around this point, keeping it on the left (Fig. 5.18)."),
+    physics_hz: float = typer.Option(500.0, "--physics-hz", help="Physics rate (Hz); a multiple of 125."),
+    solver_iterations: int = typer.Option(50, "--solver-iterations"),
+    full_body: bool = typer.Option(False, "--full-body", help="Servo the arms and head too (20 joints; slower)."),
+    gui: bool = typer.Option(False, "--gui", help="Show PyBullet's window (needs a display); runs at real time."),
+    record: Optional[Path] = typer.Option(None, "--record", help="Write MCAP telemetry (Foxglove) here."),
+    plot: Optional[Path] = typer.Option(None, "--plot", help="Write the trajectory plot (PNG) here."),
+    json_path: Optional[Path] = typer.Option(None, "--json", help="Write the summary JSON here (it also goes to stdout)."),
+) -> None:
+    """Walk one episode and report: fell, fall_time, distance_forward, heading error, cost, speed."""
+    from f3l_cli.sim import episode, terrain
+    from f3l_cli.sim.feedback import FeedbackSwitches
+    from f3l_cli.sim.robot import URDF_FULL, URDF_RIGID_UPPER
+
+    for name, value in (("--s-frontal", s_frontal), ("--s-lateral", s_lateral)):
+        if not math.isfinite(value) or abs(value) >= 1.0:
+            raise InputError(f"{name} must be a slope in radians within ±1, got {value}")
+    for name, value in (("--fade", fade), ("--hold", hold)):
+        if not math.isfinite(value) or value < 0:
+            raise InputError(f"{name} must be ≥ 0 seconds, got {value}")
+    if duration is not None and (not math.isfinite(duration) or duration <= 0):
+        raise InputError(f"--duration must be > 0 seconds, got {duration}")
+    if (fade + hold if duration is None else duration) <= 0:
+        raise InputError("the episode is empty: give --duration or a positive --fade/--hold")
+    substeps = physics_hz * episode.CONTROL_DT
+    if not (100 <= physics_hz <= 2000) or abs(substeps - round(substeps)) > 1e-9:
+        raise InputError(f"--physics-hz must be a multiple of 125 between 125 and 2000, got {physics_hz}")
+    if solver_iterations < 1:
+        raise InputError("--solver-iterations must be ≥ 1")
+    if heading_goal is not None and pivot is not None:
+        raise InputError("give --heading-goal or --pivot, not both")
+    if gui and record is not None:
+        typer.echo("note: --record with --gui records at the control rate as usual", err=True)
+    for out in (record, plot, json_path):
+        if out is not None and not out.parent.exists():
+            raise InputError(f"{out}: folder {out.parent} does not exist")
+
+    goal_fn, goal_text = None, "0"
+    if heading_goal is not None:
+        goal_fn, goal_text = _parse_heading(heading_goal)
+    pivot_xy = _parse_pivot(pivot) if pivot is not None else None
+    if pivot_xy is not None:
+        goal_fn, goal_text = episode.around_pivot(pivot_xy), f"pivot {pivot}"
+    config = episode.EpisodeConfig(
+        s_frontal=s_frontal, s_lateral=s_lateral, fade_s=fade, hold_s=hold, duration_s=duration,
+        params=_parse_params(param),
+        switches=FeedbackSwitches(ankle_pitch=not no_ankle_feedback, ankle_roll=not no_ankle_feedback,
+                                  direction=not no_direction_feedback),
+        heading_goal=goal_fn, physics_hz=physics_hz, solver_iterations=solver_iterations,
+        rigid_upper=not full_body, gui=gui)
+    terrain.gravity(s_frontal, s_lateral)  # validates the slopes before anything starts
+
+    recorder = None
+    on_step = None
+    if record is not None:
+        from f3l_cli.recording.telemetry import WalkRecorder
+
+        recorder = WalkRecorder(record, urdf=URDF_FULL if full_body else URDF_RIGID_UPPER, settings={
+            "s_frontal": s_frontal, "s_lateral": s_lateral, "fade_s": fade, "hold_s": hold,
+            "duration_s": config.duration, "params": json.dumps(config.params), "heading_goal": goal_text,
+            "physics_hz": physics_hz, "solver_iterations": solver_iterations})
+        on_step = recorder.record
+    if gui:
+        import time
+
+        pace = {"next": time.perf_counter()}
+        inner = on_step
+
+        def on_step(sample):  # noqa: F811 - keep the GUI at real time
+            if inner is not None:
+                inner(sample)
+            pace["next"] += episode.CONTROL_DT
+            time.sleep(max(0.0, pace["next"] - time.perf_counter()))
+
+    typer.echo(f"walking {config.duration:g} s (s_frontal {s_frontal:+.3f}, s_lateral {s_lateral:+.3f}) ...", err=True)
+    try:
+        result = episode.run(config, on_step=on_step)
+    finally:
+        if recorder is not None:
+            recorder.close()
+    summary = result.summary()
+    summary.update({"s_frontal": s_frontal, "s_lateral": s_lateral, "heading_goal": goal_text,
+                    "params": config.params, "ankle_feedback": not no_ankle_feedback,
+                    "direction_feedback": not no_direction_feedback, "physics_hz": physics_hz,
+                    "solver_iterations": solver_iterations})
+    if plot is not None:
+        title = (f"s_frontal {s_frontal:+.3f}, s_lateral {s_lateral:+.3f}, goal {goal_text}: "
+                 f"{'fell at %.1f s' % result.fall_time if result.fell else 'no fall'}, cost {result.cost:.3g}")
+        plot_walk(result, plot, title=title, pivot=pivot_xy)
+    outputs = {k: str(v) for k, v in (("json", json_path), ("plot", plot), ("record", record)) if v is not None}
+    summary["outputs"] = outputs
+    text = json.dumps(summary, indent=2)
+    if json_path is not None:
+        json_path.write_text(text + "\n")
+    typer.echo(f"{'fell at %.2f s' % result.fall_time if result.fell else 'no fall'}; "
+               f"{result.distance_forward:.2f} m forward; cost {result.cost:.4g}; "
+               f"{summary['speed_factor']:.1f}x real time", err=True)
+    sys.stdout.write(text + "\n")
+
+
+def register(app: typer.Typer) -> None:
+    app.command("walk")(walk)

@@ -37,8 +37,16 @@ APPENDIX_A = MappingProxyType({
     "eta_beta_direction": 0.1,
 })
 
-# name -> (value used in PyBullet, reason). Keep the reason short and measured.
-RETUNES: MappingProxyType = MappingProxyType({})
+# name -> (value used in PyBullet, short reason); the measurements behind each are in the comment.
+RETUNES: MappingProxyType = MappingProxyType({
+    # Our pads read newtons. Appendix A's η (per Webots sensor unit) scaled by 30 per newton:
+    # ×1 and ×10 had no measurable effect; ×102 (grams-force) made the pitch feedback drive the
+    # back-loaded stance (−870 gf front−back on flat ground) into backward falls from 0.016 rad
+    # uphill; ×30 never fell in the five-slope check and lowered the lateral-slope cost a little
+    # (docs/darwin.md, "Retunes").
+    "eta_pitch": (0.0025 * 30, "Appendix A's η_pitch × 30 per newton of pad force"),
+    "eta_roll": (0.005 * 30, "Appendix A's η_roll × 30 per newton of pad force"),
+})
 
 DEFAULTS = MappingProxyType({**APPENDIX_A, **{name: value for name, (value, _) in RETUNES.items()}})
 

@@ -39,7 +39,7 @@ class Noise:
     """Gaussian noise on the sensors and servo targets (standard deviations); zero = exact."""
 
     imu_rad: float = 0.0      # on roll, pitch, yaw (rad) and on the yaw rate (rad/s)
-    fsr_gf: float = 0.0       # on each pad reading (grams-force; readings stay ≥ 0)
+    fsr_n: float = 0.0        # on each pad reading (N; readings stay ≥ 0)
     servo_rad: float = 0.0    # on each servo target (rad)
     seed: int = 0
 
@@ -108,8 +108,10 @@ class StepSample:
     torso_pos: np.ndarray
     torso_orn: np.ndarray
     pads: PadForces
+    heading: float
     heading_goal: float
     a_turn: float
+    frames: list  # Robot.link_transforms(): (parent, child, translation, quaternion)
 
 
 @dataclass
@@ -195,7 +197,8 @@ def run(config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = No
         a_turns.append(controller.a_turn)
         angles_log.append(angles)
         if on_step is not None:
-            on_step(StepSample(t, names, angles, pos, orn, pads, goal, controller.a_turn))
+            on_step(StepSample(t, names, angles, pos, orn, pads, imu.heading, goal, controller.a_turn,
+                               robot.link_transforms()))
         if has_fallen(pos[2], tilt):
             fall_step = step
             break
@@ -203,8 +206,8 @@ def run(config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = No
             break
         fraction = min(1.0, t / config.fade_s) if config.fade_s > 0 else 1.0
         params = _blend(config.params, fraction)
-        if config.noise.fsr_gf:
-            pads = PadForces(np.maximum(pads.values + rng.normal(0, config.noise.fsr_gf, (2, 2, 2)), 0))
+        if config.noise.fsr_n:
+            pads = PadForces(np.maximum(pads.values + rng.normal(0, config.noise.fsr_n, (2, 2, 2)), 0))
         heading, rate = imu.heading, imu.heading_rate
         if config.noise.imu_rad:
             heading += rng.normal(0, config.noise.imu_rad)

@@ -1,7 +1,7 @@
 """The feedback mechanisms of section 5.2: ankle pitch, ankle roll and direction corrections.
 
-Pad readings are `PadForces` in grams-force (see `robot.FSR_UNITS_PER_NEWTON`): with newtons
-the thesis' η values are ~100× too weak to have a visible effect (feasibility trial).
+Pad readings are `PadForces` in newtons; the η gains (defaults.RETUNES) carry the scale from
+the thesis' sensor units.
 """
 
 from __future__ import annotations

@@ -21,8 +21,6 @@ ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
 URDF_FULL = ROBOTS_DIR / "darwin_op.urdf"
 URDF_RIGID_UPPER = ROBOTS_DIR / "darwin_op_rigid_upper.urdf"
 
-# Pad readings in grams-force: with newtons, Appendix A's η are ~100× too weak (darwin.md).
-FSR_UNITS_PER_NEWTON = 1000.0 / 9.81
 FRICTION = 1.0  # lateral friction of the ground and of every robot link (PyBullet multiplies them)
 PAD_ORDER = [[[f"{leg}_pad_{fore}_{side}" for fore in ("front", "back")]
               for side in ("left", "right")] for leg in ("l", "r")]  # [leg][side][fore]
@@ -67,6 +65,9 @@ class Robot:
                 self.joint_index[name] = j
                 self.joint_limits[name] = (info[8], info[9])
         self.joint_names = tuple(self.joint_index)
+        self._link_ids = [i for i in self.link_index.values() if i >= 0]
+        self._link_name = {i: n for n, i in self.link_index.items()}
+        self._parent = {i: p.getJointInfo(self.body, i, physicsClientId=cid)[16] for i in self._link_ids}
         self._joint_ids = [self.joint_index[n] for n in self.joint_names]
         self._pad_ids = np.array([[[self.link_index[n] for n in side] for side in leg] for leg in PAD_ORDER])
         dyn = p.getDynamicsInfo(self.body, -1, physicsClientId=cid)
@@ -127,23 +128,30 @@ class Robot:
     def link_position(self, link: str) -> np.ndarray:
         return np.array(p.getLinkState(self.body, self.link_index[link], physicsClientId=self.cid)[4])
 
-    def link_poses(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-        """World pose (position, quaternion) of every link frame, torso included."""
-        out = {"torso": self.torso_pose()}
-        ids = [i for i in self.link_index.values() if i >= 0]
-        names = [n for n, i in self.link_index.items() if i >= 0]
-        for name, state in zip(names, p.getLinkStates(self.body, ids, physicsClientId=self.cid)):
-            out[name] = (np.array(state[4]), np.array(state[5]))
+    def link_transforms(self) -> list[tuple[str, str, tuple, tuple]]:
+        """(parent link, child link, translation, quaternion) of every link in its parent's frame,
+        plus ("world", "torso", ...): the tree a URDF viewer expects."""
+        torso = self.torso_pose()
+        out = [("world", "torso", tuple(torso[0]), tuple(torso[1]))]
+        states = p.getLinkStates(self.body, self._link_ids, physicsClientId=self.cid)
+        world_pose = {-1: (tuple(torso[0]), tuple(torso[1]))}
+        for i, state in zip(self._link_ids, states):
+            world_pose[i] = (state[4], state[5])
+        for i in self._link_ids:
+            parent = self._parent[i]
+            inv = p.invertTransform(*world_pose[parent])
+            pos, orn = p.multiplyTransforms(*inv, *world_pose[i])
+            out.append((self._link_name[parent], self._link_name[i], pos, orn))
         return out
 
     # --- force pads --------------------------------------------------------------------------
     def pad_forces(self) -> PadForces:
-        """Normal force on each sole pad, grams-force, [leg][side][front, back]."""
+        """Normal force (N) on each sole pad, [leg][side][front, back]."""
         per_link: dict[int, float] = {}
         for c in p.getContactPoints(self.body, self.ground, physicsClientId=self.cid):
             per_link[c[3]] = per_link.get(c[3], 0.0) + c[9]
         values = np.vectorize(lambda i: per_link.get(int(i), 0.0))(self._pad_ids)
-        return PadForces(values * FSR_UNITS_PER_NEWTON)
+        return PadForces(values)
 
     # --- placing -----------------------------------------------------------------------------
     def place(self, angles: Mapping[str, float], yaw: float = 0.0) -> None:

@@ -61,7 +61,7 @@ class DarwinSlopes:
             switches=FeedbackSwitches(ankle_pitch=o["ankle_feedback"], ankle_roll=o["ankle_feedback"],
                                       direction=o["direction_feedback"]),
             physics_hz=o["physics_hz"], solver_iterations=o["solver_iterations"],
-            noise=Noise(imu_rad=o["imu_noise"], fsr_gf=o["fsr_noise"], servo_rad=o["servo_noise"],
+            noise=Noise(imu_rad=o["imu_noise"], fsr_n=o["fsr_noise"], servo_rad=o["servo_noise"],
                         seed=o["seed"]))
 
     def rollout(self, state, params):
