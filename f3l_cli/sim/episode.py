@@ -112,6 +112,7 @@ class StepSample:
     heading_goal: float
     a_turn: float
     frames: list  # Robot.link_transforms(): (parent, child, translation, quaternion)
+    feet: np.ndarray  # (2, 3) world positions of the left and right foot link frames
 
 
 @dataclass
@@ -198,7 +199,8 @@ def run(config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = No
         angles_log.append(angles)
         if on_step is not None:
             on_step(StepSample(t, names, angles, pos, orn, pads, imu.heading, goal, controller.a_turn,
-                               robot.link_transforms()))
+                               robot.link_transforms(),
+                               np.array([robot.link_position("l_foot"), robot.link_position("r_foot")])))
         if has_fallen(pos[2], tilt):
             fall_step = step
             break

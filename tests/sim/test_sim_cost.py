@@ -1,0 +1,85 @@
+"""The cost of section 5.3.3 on hand-made ground tracks, and the fall criterion."""
+
+import math
+
+import numpy as np
+import pytest
+
+from f3l_cli.sim import cost
+from f3l_cli.sim.fall import MAX_TORSO_TILT, MIN_TORSO_HEIGHT, has_fallen
+
+X = np.array([1.0, 0.0])
+
+
+def line(velocity, n_cycles):
+    """A track moving at a constant velocity (m/s), sampled every control step."""
+    t = np.arange(n_cycles * cost.CYCLE_STEPS + 1) * cost.CONTROL_DT
+    return np.outer(t, velocity)
+
+
+def test_final_cost_transformation_matches_the_printed_constants():
+    assert cost.final_cost(0.0) == pytest.approx(-0.061786 + 0.0618018)
+    assert cost.final_cost(0.5) == pytest.approx(-0.061786 + 0.0618018 * 49.381 ** 9.284983685)
+    # maximumCost 1.804 sits at C ≈ 0.0471, i.e. Σ R ≈ 20.2 reward cycles
+    c = 1 / (1 + 20.2)
+    assert cost.final_cost(c) == pytest.approx(1.804, rel=0.02)
+
+
+def test_walking_straight_at_v_max_earns_one_per_cycle():
+    rewards = cost.cycle_rewards(line([cost.V_MAX, 0], 10), X, None, 10)
+    np.testing.assert_allclose(rewards, 1.0)
+    assert cost.episode_cost(rewards) == pytest.approx(cost.final_cost(1 / 11))
+
+
+def test_half_speed_straight_gives_the_weighted_geometric_mean():
+    rewards = cost.cycle_rewards(line([cost.V_MAX / 2, 0], 4), X, None, 4)
+    np.testing.assert_allclose(rewards, 1.0**cost.W_E * 0.5 ** (1 - cost.W_E))
+
+
+def test_diagonal_walking_loses_efficiency():
+    v = cost.V_MAX / 2
+    rewards = cost.cycle_rewards(line([v * math.cos(math.pi / 4), v * math.sin(math.pi / 4)], 3), X, None, 3)
+    np.testing.assert_allclose(rewards, math.cos(math.pi / 4) ** cost.W_E * 0.5 ** (1 - cost.W_E))
+
+
+def test_sideways_backwards_and_standing_still_earn_nothing():
+    for velocity in ([0, 0.05], [-0.05, 0], [0, 0]):
+        assert cost.cycle_rewards(line(velocity, 3), X, None, 3).sum() == 0.0
+
+
+def test_speed_above_v_max_is_clipped():
+    np.testing.assert_allclose(cost.cycle_rewards(line([3 * cost.V_MAX, 0], 2), X, None, 2), 1.0)
+
+
+def test_a_fall_zeroes_its_cycle_and_every_later_one():
+    track = line([cost.V_MAX, 0], 5)
+    fall_step = 2 * cost.CYCLE_STEPS + 10  # inside the third cycle
+    rewards = cost.cycle_rewards(track[: fall_step + 1], X, fall_step, 5)
+    np.testing.assert_allclose(rewards, [1, 1, 0, 0, 0])
+    assert cost.episode_cost(rewards) > cost.episode_cost(np.ones(5))
+
+
+def test_an_early_fall_costs_far_above_maximum_cost_and_a_full_walk_well_under_one():
+    assert cost.episode_cost(np.zeros(104)) > 1e30
+    walk = cost.cycle_rewards(line([0.06, 0], 104), X, None, 104)
+    assert cost.episode_cost(walk) < 0.2
+
+
+def test_per_cycle_directions_follow_a_changing_goal():
+    track = np.concatenate([line([0.1, 0], 1), line([0.1, 0], 1)[-1] + line([0, 0.1], 1)[1:]])
+    directions = np.array([[1.0, 0.0], [0.0, 1.0]])
+    np.testing.assert_allclose(cost.cycle_rewards(track, directions, None, 2), [1, 1])
+    np.testing.assert_allclose(cost.cycle_rewards(track, X, None, 2), [1, 0])
+
+
+@pytest.mark.parametrize("track, directions", [
+    (np.zeros((10, 3)), X), (np.full((10, 2), np.nan), X), (np.zeros((10, 2)), np.array([2.0, 0]))])
+def test_malformed_inputs_are_refused(track, directions):
+    with pytest.raises(ValueError):
+        cost.cycle_rewards(track, directions, None, 1)
+
+
+def test_fall_criterion_thresholds():
+    assert not has_fallen(0.30, 0.2)
+    assert has_fallen(MIN_TORSO_HEIGHT - 0.01, 0.0)
+    assert has_fallen(0.30, MAX_TORSO_TILT + 0.01)
