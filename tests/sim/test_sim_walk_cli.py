@@ -55,8 +55,10 @@ def test_the_telemetry_reads_back_at_the_control_rate(walked):
     goal = by_topic["/walk_state"][-1][1]["heading_goal_deg"]
     assert goal == pytest.approx(10.0)
     assert by_topic["/torso_pose"][0][1]["pose"]["position"]["z"] > 0.3
-    pads = by_topic["/foot_pads"][-1][1]
-    assert pads["unit"] == "N" and sum(pads[k] for k in pads if k.count("_") == 2) > 20
+    pads = [m for _, m in by_topic["/foot_pads"][-125:]]
+    assert pads[-1]["unit"] == "N"
+    carried = [sum(m[k] for k in m if k.count("_") == 2) for m in pads]
+    assert sum(carried) / len(carried) == pytest.approx(2.925 * 9.81, rel=0.2)  # the weight, on average
     assert [name for name, _, _ in read_attachments(out / "w.mcap")] == ["darwin_op_rigid_upper.urdf"]
 
 
