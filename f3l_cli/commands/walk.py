@@ -65,6 +65,20 @@ def _parse_pivot(text: str):
     return x, y
 
 
+def _real_time(inner, dt: float):
+    """An on_step callback that sleeps so the GUI shows the walk at real-time pace."""
+    import time
+
+    deadline = [time.perf_counter()]
+
+    def paced(sample) -> None:
+        if inner is not None:
+            inner(sample)
+        deadline[0] += dt
+        time.sleep(max(0.0, deadline[0] - time.perf_counter()))
+    return paced
+
+
 def plot_walk(result, path: Path, *, title: str, pivot=None) -> None:
     """The torso's ground track (Figs. 5.14, 5.15, 5.18) and the heading against its goal."""
     import matplotlib
@@ -137,8 +151,6 @@ def walk(
         raise InputError("--solver-iterations must be ≥ 1")
     if heading_goal is not None and pivot is not None:
         raise InputError("give --heading-goal or --pivot, not both")
-    if gui and record is not None:
-        typer.echo("note: --record with --gui records at the control rate as usual", err=True)
     for out in (record, plot, json_path):
         if out is not None and not out.parent.exists():
             raise InputError(f"{out}: folder {out.parent} does not exist")
@@ -169,17 +181,7 @@ def walk(
             "physics_hz": physics_hz, "solver_iterations": solver_iterations})
         on_step = recorder.record
     if gui:
-        import time
-
-        pace = {"next": time.perf_counter()}
-        inner = on_step
-
-        def on_step(sample):  # noqa: F811 - keep the GUI at real time
-            if inner is not None:
-                inner(sample)
-            pace["next"] += episode.CONTROL_DT
-            time.sleep(max(0.0, pace["next"] - time.perf_counter()))
-
+        on_step = _real_time(on_step, episode.CONTROL_DT)
     typer.echo(f"walking {config.duration:g} s (s_frontal {s_frontal:+.3f}, s_lateral {s_lateral:+.3f}) ...", err=True)
     try:
         result = episode.run(config, on_step=on_step)
