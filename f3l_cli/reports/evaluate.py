@@ -28,10 +28,11 @@ DEFAULT_POINTS = 9
 
 
 def parse_grid(plan: Plan, specs: list[str], step_id: str | None) -> list[np.ndarray]:
-    """One axis per plan state: ``--grid VAR=LO:HI:N`` where given, else the training ranges."""
-    learn_steps = [plan.step(step_id)] if step_id else [s for s in plan.steps if s.kind == "learn"]
-    if learn_steps and learn_steps[0].kind != "learn":
-        learn_steps = [s for s in plan.steps if s.kind == "learn"]
+    """One axis per plan state: ``--grid VAR=LO:HI:N`` where given, else the span of the
+    training ranges (of the step, or of all learning steps) with 9 points; pinned stays pinned."""
+    chosen = plan.step(step_id) if step_id else None
+    learn_steps = [chosen] if chosen is not None and chosen.kind == "learn" else \
+        [s for s in plan.steps if s.kind == "learn"]
     axes: list[np.ndarray | None] = [None] * len(plan.states)
     for spec in specs:
         name, sep, rest = spec.partition("=")
@@ -47,20 +48,18 @@ def parse_grid(plan: Plan, specs: list[str], step_id: str | None) -> list[np.nda
         if not (lo <= hi and n >= 1 and low <= lo and hi <= high):
             raise StructureError(f"--grid {spec!r}: need LO <= HI inside the task's range [{low}, {high}] and N >= 1")
         axes[i] = np.linspace(lo, hi, n)
-    for i in range(len(plan.states)):
-        if axes[i] is None:
-            lo = min(s.ranges[i][0] for s in learn_steps) if learn_steps else plan.space[i][0]
-            hi = max(s.ranges[i][1] for s in learn_steps) if learn_steps else plan.space[i][1]
-            free = sum(1 for a in axes if a is not None and len(a) > 1)
-            axes[i] = np.array([lo]) if lo == hi else (np.linspace(lo, hi, DEFAULT_POINTS) if free < 2 or specs == []
-                                                         else np.array([0.5 * (lo + hi)]))
+    for i, axis in enumerate(axes):
+        if axis is None:
+            lo = min(s.ranges[i][0] for s in learn_steps)
+            hi = max(s.ranges[i][1] for s in learn_steps)
+            axes[i] = np.array([lo]) if lo == hi else np.linspace(lo, hi, DEFAULT_POINTS)
     if sum(len(a) > 1 for a in axes) > 2:
         raise StructureError("the grid varies more than 2 states; pin the others with --grid VAR=V:V:1")
     return axes
 
 
 def evaluate_run(path: str | Path, *, step: str | None = None, grid: list[str] = (), json_path: Path | None = None,
-                 workers: int = 1, out: Path | None = None) -> Path:
+                 workers: int = 1, out: Path | None = None, show: bool = True) -> Path:
     rd = RunDir.open(path, lock=False)
     plan = load_plan(rd)
     completed = set(rd.completed_steps())
@@ -112,7 +111,8 @@ def evaluate_run(path: str | Path, *, step: str | None = None, grid: list[str] =
     plots.grid_figure(folder / "heatmap.png", plan, axes, varying, cells)
     plots.curve_figure(folder / "curves.png", report["curves"])
     plots.html_report(folder / "report.html", report, [folder / "heatmap.png", folder / "curves.png"])
-    table(report, plan)
+    if show:
+        table(report, plan)
     return folder
 
 

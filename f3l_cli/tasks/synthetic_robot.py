@@ -12,9 +12,15 @@ Definition (fixed before any structure was compared on it; do not tune it for a 
 - the error ``d² = mean_i ((γ_i - γ*_i) / 3)²`` over the 12 parameters;
 - the cost ``0.2 + 1.5 (1 - exp(-d²/2))``: 0.2 at the optimum, rising steeply, and a *fall*
   (cost 2.0, above Appendix B's maximumCost 1.804) when d² > 9, i.e. an RMS error above 9.
+
+Option ``busy_ms`` (default 0) spins the CPU that long per rollout, to stand in for a simulator
+when measuring executors; it does not change any cost.
 """
 
 from __future__ import annotations
+
+import math
+import time
 
 import numpy as np
 
@@ -37,9 +43,10 @@ class SyntheticRobot:
     state_space = {"s_frontal": (-0.2, 0.2), "s_lateral": (-0.2, 0.2)}
     parameters = {name: 0.0 for name in FRONTAL + LATERAL}
 
-    def __init__(self, **options):
-        if options:
-            raise TypeError(f"SyntheticRobot takes no options, got {sorted(options)}")
+    def __init__(self, *, busy_ms: float = 0.0):
+        if isinstance(busy_ms, bool) or not isinstance(busy_ms, (int, float)) or not math.isfinite(busy_ms) or busy_ms < 0:
+            raise ValueError(f"busy_ms must be a finite number of milliseconds >= 0, got {busy_ms!r}")
+        self.busy_ms = float(busy_ms)
 
     @staticmethod
     def optimum(states) -> np.ndarray:
@@ -56,4 +63,8 @@ class SyntheticRobot:
         return np.where(d2 > FALL_D2, FALL_COST, 0.2 + 1.5 * (1.0 - np.exp(-d2 / 2.0)))
 
     def cost(self, state, params) -> float:
+        if self.busy_ms:
+            end = time.perf_counter() + self.busy_ms / 1000.0
+            while time.perf_counter() < end:
+                pass
         return float(self.costs(state, params)[0])
