@@ -31,7 +31,10 @@ def describe(path: str | Path) -> dict:
                 if key in summary:
                     entry[key] = summary[key]
         steps[step.id] = entry
-    out = {"run_dir": str(rd.path), "name": info["name"], "status": info["status"], "seed": info["seed"],
+    status = info["status"]
+    if status == "RUNNING" and not rd.is_live():
+        status = "KILLED"  # marked running, but no process holds the directory: resume it
+    out = {"run_dir": str(rd.path), "name": info["name"], "status": status, "seed": info["seed"],
            "started": info["started"], "stopped": info["stopped"], "error": info.get("error"),
            "sessions": len(info.get("sessions", [])), "provenance": info["provenance"], "steps": steps}
     out["primitives"] = {}

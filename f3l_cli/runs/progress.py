@@ -59,6 +59,6 @@ class StepProgress:
         line = (f"step {sid} done: {run.rollouts} rollouts ({run.rejected} rejected, {run.failed} failed) "
                 f"in {elapsed:.1f}s{curve}")
         if self.live:
-            self._bar.console.log(line)
+            self._bar.console.print(line)
         else:
             print(line, file=sys.stderr, flush=True)

@@ -172,6 +172,20 @@ class RunDir:
         handle.flush()
         self._lock_file = handle
 
+    def is_live(self) -> bool:
+        """Whether some process holds the lock (a RUNNING status without one was killed)."""
+        try:
+            handle = open(self.path / "lock", "a+")
+        except OSError:
+            return False
+        with handle:
+            try:
+                fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                return True
+            fcntl.flock(handle, fcntl.LOCK_UN)
+            return False
+
     def unlock(self) -> None:
         if self._lock_file is not None:
             fcntl.flock(self._lock_file, fcntl.LOCK_UN)

@@ -7,7 +7,7 @@ import json
 import sys
 from pathlib import Path
 
-from f3l_cli.errors import RunDirError
+from f3l_cli.errors import F3lError, RunDirError
 from f3l_cli.execution.executor import TaskRef, make_executor
 from f3l_cli.f3l.runner import Interrupted, Runner, StopSignals, fingerprints, keep_for_resume
 from f3l_cli.f3l.structure import Plan, compile_file, compile_source
@@ -77,6 +77,10 @@ def _execute(plan: Plan, rd: RunDir, workers: int, recorder: RunRecorder, replay
         status, error = "INTERRUPTED", str(exc)
         exc.args = (f"{exc}; continue with: f3l resume {rd.path}",)
         raise
+    except OSError as exc:  # a full disk, a vanished directory: say so, keep what is written
+        error = f"{exc.strerror or exc} ({exc.filename or rd.path})"
+        raise RunDirError(f"cannot write the run directory: {error}; fix it, then "
+                          f"`f3l resume {rd.path}` continues from the last checkpoint") from None
     except BaseException as exc:
         error = f"{type(exc).__name__}: {exc}"
         raise
@@ -85,8 +89,10 @@ def _execute(plan: Plan, rd: RunDir, workers: int, recorder: RunRecorder, replay
             executor.close()
         try:
             recorder.close()  # indexed even after an interruption; a resume rebuilds it anyway
-        finally:
             rd.update_info(status=status, stopped=utc_now(), error=error)
+        except (OSError, F3lError):
+            pass  # the disk is what failed; the run stays resumable from what is there
+        finally:
             rd.unlock()
     prints = fingerprints(plan, rd)
     print(f"completed {len(plan.steps)} steps; final policy: "

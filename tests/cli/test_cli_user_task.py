@@ -145,3 +145,36 @@ def test_graph_and_validate_outputs(project):
     assert mermaid.startswith("flowchart TD") and "mutual learn amplitude + bowl" in mermaid
     resolved = json.loads(f3l("validate", folder / "reach.yaml", "--resolved", cwd=cwd).stdout)
     assert resolved["steps"]["1"]["learn"]["bowl"]["settings"]["lambda"] == 2.0
+
+
+CRASHY = '''
+import os
+from mytask import Reach
+
+class Crashy(Reach):
+    """Kills its worker process on the first rollout it sees (a simulator segfault)."""
+    def cost(self, state, params):
+        marker = os.environ["CRASH_MARKER"]
+        if not os.path.exists(marker):
+            open(marker, "w").close()
+            os._exit(11)
+        return super().cost(state, params)
+'''
+
+
+def test_a_worker_that_dies_is_replaced_and_its_rollout_retried(project):
+    folder, cwd = project
+    (folder / "crashy.py").write_text(CRASHY)
+    (folder / "crashy.yaml").write_text(STRUCTURE.replace("mytask:Reach", "crashy:Crashy")
+                                        .replace("samplesToStop: 600", "samplesToStop: 100, batchSize: 2"))
+    env = {**ENV, "CRASH_MARKER": str(cwd / "crashed")}
+    proc = subprocess.run([*F3L, "run", str(folder / "crashy.yaml"), "--run-dir", str(cwd / "run"), "--workers", "2"],
+                          capture_output=True, text=True, env=env, cwd=cwd, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert (cwd / "crashed").exists()  # it did crash once
+    info = json.loads(f3l("inspect", cwd / "run", "--json", cwd=cwd).stdout)
+    assert info["steps"]["1"]["failed"] == 0  # and the rollout was retried, not lost
+    serial = subprocess.run([*F3L, "run", str(folder / "crashy.yaml"), "--run-dir", str(cwd / "serial")],
+                            capture_output=True, text=True, env=env, cwd=cwd, timeout=120)
+    assert serial.returncode == 0, serial.stderr
+    assert json.loads(f3l("inspect", cwd / "serial", "--json", cwd=cwd).stdout)["primitives"] == info["primitives"]

@@ -93,3 +93,20 @@ def test_recording_holds_rollouts_tests_events_and_primitives(finished):
     assert dict((n, d) for n, _, d in read_attachments(finished / "recording.mcap"))["primitives/6/omni2.npz"] == on_disk
     with np.load(finished / "steps" / "6" / "result" / "omni2.npz", allow_pickle=False) as z:
         assert "__meta__" in z.files  # plain arrays + JSON, readable without pickle
+
+
+def test_resume_replays_recorded_rollouts_instead_of_rerunning_them(finished, tmp_path):
+    import shutil
+    run_dir = tmp_path / "run"
+    shutil.copytree(finished, run_dir)
+    before = json.loads(f3l("inspect", finished, "--json").stdout)["primitives"]
+    info = json.loads((run_dir / "run.json").read_text())
+    info["status"] = "RUNNING"  # as a kill -9 leaves it
+    (run_dir / "run.json").write_text(json.dumps(info))
+    shutil.rmtree(run_dir / "steps" / "6")  # step 6 starts again from nothing ...
+    assert json.loads(f3l("inspect", run_dir, "--json").stdout)["status"] == "KILLED"
+    proc = f3l("resume", run_dir)
+    assert proc.returncode == 0, proc.stderr
+    assert "replayed 120 recorded rollouts" in proc.stderr  # ... but its rollouts are in the recording
+    after = json.loads(f3l("inspect", run_dir, "--json").stdout)
+    assert after["primitives"] == before and after["status"] == "COMPLETED"
