@@ -45,6 +45,8 @@ class Primitive:
         from f3l_cli.f3l.mix import combine_outputs  # mix depends on primitives, not the reverse
         states = np.atleast_2d(np.asarray(states, dtype=float))
         if self.baseline is not None:
+            if not self.baseline.expansions:  # nothing learned (every rollout rejected): zero offsets
+                return np.zeros((states.shape[0], len(self.parameters)))
             cols = [state_names.index(s) for s in self.states]
             return self.baseline.mean(states[:, cols])
         if self.combine.startswith(COLUMNS):  # a branch of a composite

@@ -62,12 +62,9 @@ class TaskFrame:
 
     def __init__(self, plan: Plan):
         self.plan = plan
-        space = dict(zip(plan.states, plan.space))
-        self._state_cols = [plan.states.index(s) if s in space else None for s in plan.task_states]
+        self._state_cols = [plan.states.index(s) if s in plan.states else None for s in plan.task_states]
         # task states the structure leaves out sit at the middle of their range
-        from f3l_cli.tasks.registry import task_class
-        task_space = task_class(plan.performer).state_space
-        self._fill = np.array([0.5 * (task_space[s][0] + task_space[s][1]) for s in plan.task_states])
+        self._fill = np.array([0.5 * (lo + hi) for lo, hi in plan.task_space])
         self._param_cols = [plan.task_parameters.index(p) for p in plan.parameters]
         self.defaults = np.array(plan.task_defaults)
 

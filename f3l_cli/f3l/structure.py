@@ -13,7 +13,6 @@ write the same primitive, independent branches give the same result whatever ord
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -83,6 +82,7 @@ class Plan:
     parameters: tuple[str, ...]
     space: tuple[tuple[float, float], ...]  # per plan state
     task_states: tuple[str, ...]  # the task's own order
+    task_space: tuple[tuple[float, float], ...]  # per task state
     task_parameters: tuple[str, ...]
     task_defaults: tuple[float, ...]
     primitives: dict[str, Signature]
@@ -227,6 +227,7 @@ class _Compiler:
         self.spec, self.source, self.p, self.search_path = spec, source, problems, search_path
         self._anc: dict[str, frozenset[str]] = {}  # step -> its ancestors, as steps are compiled
         self._outputs: dict[str, tuple[str, ...]] = {}  # step -> primitives it writes
+        self._composite: set[tuple[str, str]] = set()  # (primitive, step): merged, not learnable
 
     # -- the task and the name spaces ------------------------------------------------------
     def _task(self):
@@ -290,7 +291,9 @@ class _Compiler:
             name=spec.name or Path(self.source.name).stem, seed=spec.seed,
             performer=spec.task.performer, task_options=dict(spec.task.options),
             states=tuple(states), parameters=tuple(params), space=space,
-            task_states=tuple(task_states), task_parameters=tuple(task_params),
+            task_states=tuple(task_states),
+            task_space=tuple(tuple(float(b) for b in cls.state_space[s]) for s in task_states),
+            task_parameters=tuple(task_params),
             task_defaults=tuple(float(v) for v in cls.parameters.values()),
             primitives=signatures, combine=spec.combine, steps=tuple(plans), result=result,
             search_path=self.search_path)
@@ -444,6 +447,10 @@ class _Compiler:
                 source = wanted
             else:
                 source = self._latest(name, ancestors, writers)
+            if (name, source) in self._composite:
+                self.p.add(path + ("learn", i), f"{name!r} (from step {source}) was merged from primitives "
+                           "on different states or by a user function: it can be fixed or evaluated, not "
+                           f"learned further; use from: {{{name}: zero}} or learn its parts")
             sig = signatures[name]
             unit = self._unit_settings({**merged, **st.units.get(name, {})}, sig, sid, name)
             hints = self._hints(st.hints.get(name, []), sig, path + ("hints", name))
@@ -487,6 +494,8 @@ class _Compiler:
             sig = Signature(src.states, tuple(self.params.index(q) for q in names))
             self._declare(new, sig, signatures, path + ("into", new))
             columns[new] = tuple(src_names.index(q) for q in names)
+        if (b.source, version) in self._composite:
+            self._composite.update((new, sid) for new in b.into)
         self._record(sid, tuple(b.into), writers)
         return StepPlan(sid, "branch", tuple(st.after), ancestors, inputs=((b.source, version),) if version else (),
                         outputs=tuple(b.into), columns=columns)
@@ -507,6 +516,9 @@ class _Compiler:
         sig = Signature(tuple(sorted({i for s in known for i in s.states})),
                         tuple(sorted({i for s in known for i in s.parameters})))
         self._declare(m.into, sig, signatures, path + ("into",))
+        if m.combine != "oplus" or any(s.states != sig.states for s in known) or \
+                any((n, v) in self._composite for n, v in inputs):
+            self._composite.add((m.into, sid))
         self._record(sid, (m.into,), writers)
         return StepPlan(sid, "merge", tuple(st.after), ancestors, inputs=tuple(inputs), outputs=(m.into,),
                         combine=m.combine)

@@ -1,7 +1,6 @@
 """Each F3L operation's effect on data (section 4.2)."""
 
 import numpy as np
-import pytest
 
 from f3l_cli.crkr import CrKRPlusPlus, UnitSettings
 from f3l_cli.f3l.mix import combine_outputs, oplus
@@ -162,3 +161,9 @@ def test_failed_rollouts_train_nobody():
     assert records[0]["status"] == "failed" and run.failed == 1
     assert after[1]["n_samples"] == before[1]["n_samples"] == 0
     assert all(np.array_equal(before[0][k], after[0][k]) for k in before[0])
+
+
+def test_a_primitive_that_learned_nothing_answers_zero_offsets():
+    settings = UnitSettings(numberStateVariables=2, numberMetaParameters=3)
+    empty = Primitive("p", STATES, ("O_hPitch", "O_kPitch", "O_aPitch"), CrKRPlusPlus(settings, seed=0).baseline())
+    np.testing.assert_array_equal(empty(_grid(), STATES), np.zeros((49, 3)))

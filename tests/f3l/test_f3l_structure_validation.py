@@ -121,3 +121,12 @@ def test_many_problems_are_reported_together():
     text = GOOD.replace("lambda: 150", "lambda: -1").replace("varianceMultiplier: 2", "kernelStdDev: 0")
     msg = refused(text, "problems in the structure", "defaults.lambda", "steps.3.settings.kernelStdDev")
     assert msg.count("\n") >= 2
+
+
+def test_a_merge_across_state_sets_cannot_be_learned_further():
+    text = GOOD + """  "4": {after: ["3"], merge: {sources: [frontal, lateral], into: both}}
+  "5": {after: ["4"], learn: [both]}
+"""
+    refused(text, "steps.5.learn[0]", "not learned further")
+    ok = text.replace('learn: [both]}', 'learn: [both], from: {both: zero}}')
+    assert [u.source for u in compile_text(ok).step("5").learn] == [None]
