@@ -31,11 +31,10 @@ class TaskRef:
 
     performer: str
     options: dict
-    search_path: str | None = None
+    search_path: tuple[str, ...] = ()
 
     def build(self):
-        if self.search_path:
-            add_search_path(self.search_path)
+        add_search_path(*self.search_path)
         return build_task(task_class(self.performer), dict(self.options), self.performer)
 
 

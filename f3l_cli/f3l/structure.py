@@ -89,7 +89,7 @@ class Plan:
     combine: str
     steps: tuple[StepPlan, ...]  # topological, ties in file order
     result: tuple[tuple[str, str], ...]  # (primitive, version step id)
-    search_path: str | None = None
+    search_path: tuple[str, ...] = ()  # where module:Name references are imported from
 
     def step(self, step_id: str) -> StepPlan:
         for s in self.steps:
@@ -200,11 +200,13 @@ def apply_overrides(data: dict, assignments: list[str]) -> dict[tuple, str]:
 def compile_file(path: str | Path, overrides: list[str] = (), seed: int | None = None) -> Plan:
     """Load, override, validate and compile a structure file."""
     source = load_file(path)
-    return compile_source(source, overrides, seed, search_path=str(Path(path).resolve().parent))
+    # user modules: next to the structure file first, then the working directory
+    return compile_source(source, overrides, seed,
+                          search_path=(str(Path(path).resolve().parent), str(Path.cwd().resolve())))
 
 
 def compile_source(source: Source, overrides: list[str] = (), seed: int | None = None,
-                   search_path: str | None = None) -> Plan:
+                   search_path: tuple[str, ...] = ()) -> Plan:
     data = source.data
     if not isinstance(data, dict):
         raise StructureError(f"{source.name}: a structure is a mapping of keys (name, task, steps, ...), "
@@ -223,7 +225,7 @@ def compile_source(source: Source, overrides: list[str] = (), seed: int | None =
 
 
 class _Compiler:
-    def __init__(self, spec: StructureSpec, source: Source, problems: _Problems, search_path: str | None):
+    def __init__(self, spec: StructureSpec, source: Source, problems: _Problems, search_path: tuple[str, ...]):
         self.spec, self.source, self.p, self.search_path = spec, source, problems, search_path
         self._anc: dict[str, frozenset[str]] = {}  # step -> its ancestors, as steps are compiled
         self._outputs: dict[str, tuple[str, ...]] = {}  # step -> primitives it writes
@@ -231,8 +233,7 @@ class _Compiler:
 
     # -- the task and the name spaces ------------------------------------------------------
     def _task(self):
-        if self.search_path:
-            add_search_path(self.search_path)
+        add_search_path(*self.search_path)
         try:
             cls = task_class(self.spec.task.performer)
         except TaskError as exc:
@@ -283,8 +284,10 @@ class _Compiler:
         for i, name in enumerate(params):
             if i not in mapped:
                 self.p.add(("parameters", i) if spec.parameters else ("primitives",),
-                           f"parameter {name!r} is not mapped by any primitive; map it or leave it "
-                           "out of 'parameters' (it then stays at the task's default)")
+                           f"parameter {name!r} is not mapped by any primitive; map it, or "
+                           + ("leave it out of 'parameters'" if spec.parameters else
+                              "list the learned parameters under 'parameters'")
+                           + " (the others stay at the task's defaults)")
         result = self._result(plans, writers, ancestors, order)
         self.p.raise_if_any()
         return Plan(
@@ -296,7 +299,7 @@ class _Compiler:
             task_parameters=tuple(task_params),
             task_defaults=tuple(float(v) for v in cls.parameters.values()),
             primitives=signatures, combine=spec.combine, steps=tuple(plans), result=result,
-            search_path=self.search_path)
+            search_path=tuple(self.search_path))
 
     def _signature(self, st: list[str], pa: list[str], path: tuple) -> Signature | None:
         ok = True

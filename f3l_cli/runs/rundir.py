@@ -127,7 +127,10 @@ class RunDir:
                 rd.unlock()
                 raise RunDirError(f"{path} already holds a run; continue it with `f3l resume {path}` "
                                   "or choose another --run-dir")
-            if path.exists() and any(p.name != "lock" for p in path.iterdir()):
+            # a run killed before it wrote run.json leaves only these behind: reuse them
+            leftovers = {"lock", "steps", "structure.yaml", "resolved.json"}
+            if path.exists() and any(p.name not in leftovers or (p.is_dir() and any(p.iterdir()))
+                                     for p in path.iterdir()):
                 raise RunDirError(f"{path} is not empty; choose a new or empty --run-dir")
         else:
             stamp = _dt.datetime.now(_dt.timezone.utc).strftime("%Y%m%d-%H%M%S")
@@ -203,12 +206,12 @@ class RunDir:
         return info
 
     def start(self, structure_text: str, structure_name: str, resolved: dict, seed: int, overrides: list[str],
-              search_path: str | None, argv: list[str], workers: int) -> None:
+              search_path: tuple[str, ...], argv: list[str], workers: int) -> None:
         (self.path / "structure.yaml").write_text(structure_text, encoding="utf-8")
         write_json(self.path / "resolved.json", resolved)
         write_json(self.path / "run.json", {
             "format": RUN_FORMAT, "version": RUN_VERSION, "status": "RUNNING", "name": resolved["name"],
-            "structure": structure_name, "seed": seed, "overrides": overrides, "search_path": search_path,
+            "structure": structure_name, "seed": seed, "overrides": overrides, "search_path": list(search_path),
             "started": utc_now(), "stopped": None, "sessions": [{"argv": argv, "started": utc_now(),
                                                                  "workers": workers, "pid": os.getpid()}],
             "provenance": provenance(), "error": None})

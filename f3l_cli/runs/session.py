@@ -36,7 +36,7 @@ def load_plan(rd: RunDir) -> Plan:
     info = rd.info()
     text = (rd.path / "structure.yaml").read_text(encoding="utf-8")
     plan = compile_source(load_text(text, info["structure"]), info.get("overrides", []), info["seed"],
-                          search_path=info.get("search_path"))
+                          search_path=tuple(info.get("search_path") or ()))
     stored = read_json(rd.path / "resolved.json")
     if json.loads(json.dumps(plan.resolved(), default=str)) != json.loads(json.dumps(stored, default=str)):
         raise RunDirError(f"{rd.path}: this f3l compiles the stored structure differently from the one "

@@ -22,10 +22,13 @@ BUILTIN = {
 }
 
 
-def add_search_path(path: str | Path) -> None:
-    """Let ``module:Class`` find modules next to a structure file (user tasks, combiners)."""
-    text = str(Path(path).resolve())
-    if text not in sys.path:
+def add_search_path(*paths: str | Path) -> None:
+    """Let ``module:Class`` find user modules (tasks, combiners) in these folders, the first
+    taking precedence."""
+    for path in reversed(paths):
+        text = str(Path(path).resolve())
+        if text in sys.path:
+            sys.path.remove(text)
         sys.path.insert(0, text)
 
 

@@ -5,7 +5,6 @@ import json
 import os
 import subprocess
 import sys
-import textwrap
 
 import pytest
 
@@ -178,3 +177,12 @@ def test_a_worker_that_dies_is_replaced_and_its_rollout_retried(project):
                             capture_output=True, text=True, env=env, cwd=cwd, timeout=120)
     assert serial.returncode == 0, serial.stderr
     assert json.loads(f3l("inspect", cwd / "serial", "--json", cwd=cwd).stdout)["primitives"] == info["primitives"]
+
+
+def test_user_modules_are_found_in_the_working_directory_too(tmp_path):
+    (tmp_path / "mytask.py").write_text(TASK)
+    (tmp_path / "structures").mkdir()
+    (tmp_path / "structures" / "reach.yaml").write_text(STRUCTURE.replace("samplesToStop: 600", "samplesToStop: 50"))
+    proc = f3l("run", "structures/reach.yaml", "--run-dir", "run", cwd=tmp_path)
+    assert proc.stdout.strip().endswith("run")
+    assert json.loads(f3l("inspect", "run", "--json", cwd=tmp_path).stdout)["status"] == "COMPLETED"
