@@ -92,7 +92,7 @@ def test_interrupt_then_resume_is_bit_identical(reference, tmp_path, sig, moment
         assert rc == 130, err
         assert f"f3l resume {run_dir}" in err and "Traceback" not in err
         assert json.loads((run_dir / "run.json").read_text())["status"] == "INTERRUPTED"
-    f3l("resume", run_dir)
+    f3l("resume", run_dir, "--workers", 2 if sig == signal.SIGTERM else 1)  # the worker count is free
     fingerprints, info = prints(run_dir)
     assert fingerprints == reference
     assert info["status"] == "COMPLETED" and info["recording"]["complete"]
