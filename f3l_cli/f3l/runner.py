@@ -63,8 +63,7 @@ class _Active:
     futures: list[Future] = field(default_factory=list)
     last_checkpoint: int = 0
     started: float = field(default_factory=time.perf_counter)
-    recent: deque = field(default_factory=lambda: deque(maxlen=50))
-    rollouts_at_start: int = 0
+    recent: deque = field(default_factory=lambda: deque(maxlen=50))  # costs, for the progress bar
 
 
 class Runner:
@@ -113,7 +112,7 @@ class Runner:
         inputs = {name: self.rundir.primitive(version, name) for name, version in step.mix if version}
         restore = self.rundir.load_checkpoint(step.id)
         run = StepRun(self.plan, step, inputs, self.frame, restore)
-        a = _Active(run, last_checkpoint=run.rollouts, rollouts_at_start=run.rollouts)
+        a = _Active(run, last_checkpoint=run.rollouts)
         self.recorder.event(step.id, "resumed" if restore else "started", run.rollouts)
         if self.progress:
             self.progress.add(step, run)
@@ -216,7 +215,10 @@ class Runner:
 
     def _manipulate(self, step: StepPlan) -> None:
         inputs = [self.rundir.primitive(version, name) for name, version in step.inputs]
-        names = lambda sig: tuple(self.plan.parameters[i] for i in sig.parameters)  # noqa: E731
+
+        def names(sig):
+            return tuple(self.plan.parameters[i] for i in sig.parameters)
+
         if step.kind == "branch":
             result = branch(inputs[0], step.columns, {n: names(self.plan.primitives[n]) for n in step.outputs})
         else:

@@ -197,13 +197,12 @@ class StepRun:
                             f"maxFailedRollouts={self.settings.maxFailedRollouts}); last: {last}")
         return records
 
-    def tell_test(self, outcomes: list[Outcome]) -> list[float]:
+    def tell_test(self, outcomes: list[Outcome]) -> None:
         costs = [o.cost for o in outcomes if o.cost is not None]
         mean = float(np.mean(costs)) if costs else float("nan")
         self.curve.append([self.rollouts, mean, len(outcomes) - len(costs)])
         every = self.settings.testEvery
         self.next_test = (self.rollouts // every + 1) * every
-        return [mean]
 
     # -- results and checkpoints -------------------------------------------------------------
     def finish(self) -> dict[str, Primitive]:

@@ -288,7 +288,7 @@ class _Compiler:
                            + ("leave it out of 'parameters'" if spec.parameters else
                               "list the learned parameters under 'parameters'")
                            + " (the others stay at the task's defaults)")
-        result = self._result(plans, writers, ancestors, order)
+        result = self._result(plans, writers)
         self.p.raise_if_any()
         return Plan(
             name=spec.name or Path(self.source.name).stem, seed=spec.seed,
@@ -382,8 +382,9 @@ class _Compiler:
         return out
 
     # -- one step --------------------------------------------------------------------------
-    def _latest(self, name: str, ancestors: frozenset[str], writers: dict[str, list[str]]) -> str | None:
-        found = [w for w in writers.get(name, []) if w in ancestors]
+    def _latest(self, name: str, ancestors: frozenset[str] | None, writers: dict[str, list[str]]) -> str | None:
+        """The step holding the latest version of ``name`` among ``ancestors`` (None: all steps)."""
+        found = [w for w in writers.get(name, []) if ancestors is None or w in ancestors]
         if not found:
             return None
         # writers are ordered (checked later); the latest is the one all others precede
@@ -542,10 +543,9 @@ class _Compiler:
                         self.p.add(("steps", b), f"steps {a!r} and {b!r} both write {name!r} but neither "
                                    "comes after the other; order them with 'after'")
 
-    def _result(self, plans: list[StepPlan], writers, ancestors, order) -> tuple[tuple[str, str], ...]:
+    def _result(self, plans: list[StepPlan], writers) -> tuple[tuple[str, str], ...]:
         def latest(name):
-            ws = writers.get(name, [])
-            return max(ws, key=lambda w: len(ancestors[w])) if ws else None
+            return self._latest(name, None, writers)
         if self.spec.result is not None:
             out = []
             for i, name in enumerate(self.spec.result):
