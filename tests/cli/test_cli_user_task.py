@@ -90,6 +90,10 @@ def test_user_task_learns_and_evaluate_shows_it(project):
     assert "data:image/png;base64," in html and "<script src" not in html  # self-contained
     assert "mean cost" in ev.stderr  # the terminal table
     assert report["curves"]["1"][0][0] == 0 and len(report["curves"]["1"]) >= 6
+    # grid cells in two worker processes give the same numbers
+    f3l("evaluate", run_dir, "--grid", "s=-1:1:9", "--grid", "w=0:2:5", "--workers", 2, "--json", cwd / "e2.json",
+        "--out", cwd / "report2", cwd=cwd)
+    assert json.loads((cwd / "e2.json").read_text())["cells"] == report["cells"]
 
 
 def test_faulty_task_records_failures_and_keeps_learning(project):

@@ -1,0 +1,29 @@
+"""Every shipped structure compiles, and the robot-shaped ones have the thesis' shape."""
+
+from pathlib import Path
+
+import pytest
+
+from f3l_cli.f3l import graph
+from f3l_cli.f3l.structure import compile_file
+
+SHIPPED = sorted((Path(__file__).parents[2] / "learning_structures").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=[p.stem for p in SHIPPED])
+def test_shipped_structure_compiles(path):
+    plan = compile_file(path)
+    assert graph.mermaid(plan).startswith("flowchart TD")
+
+
+@pytest.mark.parametrize("name", ["synthetic_robot", "darwin_slopes"])
+def test_robot_structures_follow_figs_5_9_to_5_12(name):
+    plan = compile_file(Path(__file__).parents[2] / "learning_structures" / f"{name}.yaml")
+    assert [s.id for s in plan.steps] == ["1", "3", "2", "4", "5.1", "5.2", "6.1", "6.2"]
+    v = {s.id: s.learn[0].settings.variance_multiplier for s in plan.steps}
+    assert v == {"1": 25, "2": 15, "3": 25, "4": 12, "5.1": 15, "5.2": 9, "6.1": 15, "6.2": 7.5}  # Appendix B
+    s52 = plan.step("5.2")
+    assert [(u.primitive, u.source) for u in s52.learn] == [("omniA", "5.1"), ("omniB", "5.1")]
+    assert {n for n, _ in plan.step("6.1").fixed} == {"frontalA", "frontalB", "lateralA", "lateralB", "omniA", "omniB"}
+    assert len({p for p, _ in plan.result}) == 8
+    assert plan.step("1").ranges[1] == (0.0, 0.0) and plan.step("3").ranges[0] == (0.0, 0.0)
