@@ -40,8 +40,7 @@ def run(structure: Path = typer.Argument(..., help="The YAML learning structure.
 
 def resume(run_dir: Path = typer.Argument(..., help="An interrupted run directory."),
            workers: int = typer.Option(1, "--workers", min=1, help="Local worker processes for rollouts.")) -> None:
-    """Continue an interrupted run from its checkpoints and recording; ends bit-identical to an
-    uninterrupted run."""
+    """Continue an interrupted run from its checkpoints and recording, bit-identically."""
     from f3l_cli.runs.session import resume as resume_run
     rd = resume_run(run_dir, workers=workers, argv=_argv())
     typer.echo(str(rd.path))
@@ -85,8 +84,7 @@ def evaluate(run_dir: Path = typer.Argument(..., help="A run directory."),
              json_path: Optional[Path] = typer.Option(None, "--json", help="Also write the JSON here."),
              workers: int = typer.Option(1, "--workers", min=1, help="Local worker processes for grid cells."),
              out: Optional[Path] = typer.Option(None, "--out", help="Report folder (default RUN/reports/NAME).")) -> None:
-    """The policy's cost over a grid beside the baseline (no learning): PNG, HTML, CSV, JSON,
-    a terminal table, and the learning curves."""
+    """The policy's cost on a grid beside the baseline: PNG, HTML, CSV, JSON, table, curves."""
     from f3l_cli.reports.evaluate import evaluate_run
     folder = evaluate_run(run_dir, step=step, grid=grid, json_path=json_path, workers=workers, out=out)
     typer.echo(str(folder))
