@@ -3,8 +3,8 @@ said otherwise: flat ground with and without direction feedback (100 s), turning
 (60 s), gentle and steep slopes (fade 67 s + hold 33 s), and a hand-chosen parameter change on
 a steep slope.
 
-Usage: python benchmarks/darwin_checks.py [--only NAME ...]
-Writes runs/darwin_checks.json and prints a Markdown table.
+Usage: python benchmarks/darwin_checks.py [--only NAME ...] [--physics-hz 500] [--solver-iterations 50]
+Writes runs/darwin_checks.json (or --out) and prints a Markdown table.
 """
 
 from __future__ import annotations
@@ -32,26 +32,37 @@ CHECKS = {
     "slope (0, +0.16) across": dict(s_lateral=0.16),
     "slope (0, -0.16) across": dict(s_lateral=-0.16),
 }
-# Hand-chosen changes on steep slopes (absolute targets, faded in with the slope).
+# Direction feedback on a slope, where the open-loop heading turns downhill.
+for _sl in (0.08, -0.08):
+    CHECKS[f"slope (0, {_sl:+.2f}), no direction feedback"] = dict(s_lateral=_sl, switches=FeedbackSwitches(direction=False))
+    CHECKS[f"slope (0, {_sl:+.2f}), all feedback"] = dict(s_lateral=_sl)
+# Hand-chosen changes on steep slopes (absolute targets, faded in with the slope). Across the
+# slope, flex the uphill knee and extend the downhill one (lean into the slope); uphill, more
+# ankle dorsiflexion (lean forward).
 HAND = {
-    "slope (-0.16, 0) uphill, O_hPitch -35": dict(s_frontal=-0.16, params={"O_hPitch": -35.0}),
-    "slope (-0.16, 0) uphill, O_aPitch 28": dict(s_frontal=-0.16, params={"O_aPitch": 28.0}),
-    "slope (0, +0.16) across, O_aRoll -6": dict(s_lateral=0.16, params={"O_aRoll": -6.0}),
-    "slope (0, +0.16) across, O_aRoll +6": dict(s_lateral=0.16, params={"O_aRoll": 6.0}),
+    "slope (0, +0.16) across, C_left_kPitch +5, C_right_kPitch -5": dict(
+        s_lateral=0.16, params={"C_left_kPitch": 5.0, "C_right_kPitch": -5.0}),
+    "slope (0, -0.16) across, C_left_kPitch -5, C_right_kPitch +5": dict(
+        s_lateral=-0.16, params={"C_left_kPitch": -5.0, "C_right_kPitch": 5.0}),
+    "slope (-0.16, 0) uphill, O_aPitch 26": dict(s_frontal=-0.16, params={"O_aPitch": 26.0}),
 }
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--only", nargs="*", help="names (substring match) of the checks to run")
+    ap.add_argument("--physics-hz", type=float, default=500.0)
+    ap.add_argument("--solver-iterations", type=int, default=50)
+    ap.add_argument("--out", type=Path, default=Path("runs/darwin_checks.json"))
     args = ap.parse_args()
     rows = []
-    out = Path("runs/darwin_checks.json")
-    out.parent.mkdir(exist_ok=True)
+    out = args.out
+    out.parent.mkdir(parents=True, exist_ok=True)
     for name, kwargs in {**CHECKS, **HAND}.items():
         if args.only and not any(o in name for o in args.only):
             continue
-        r = episode.run(episode.EpisodeConfig(**kwargs))
+        r = episode.run(episode.EpisodeConfig(**kwargs, physics_hz=args.physics_hz,
+                                              solver_iterations=args.solver_iterations))
         s = r.summary()
         rows.append({"check": name, **{k: s[k] for k in ("fell", "fall_time", "distance_forward",
                                                          "final_heading_deg", "final_heading_error_deg",
