@@ -2,7 +2,8 @@
 every (s_frontal, s_lateral) cell over ±0.16 rad, with or without the ankle feedbacks.
 
 Usage: python benchmarks/darwin_baseline_grid.py --ankle-feedback on|off [--n 9] [--limit 0.16]
-Writes runs/darwin_baseline_grid_ankle_<on|off>.json (rewritten after every cell, so a partial
+       [--physics-hz 500]
+Writes runs/darwin_baseline_grid_ankle_<on|off>[_<rate>hz].json (rewritten after every cell, so a partial
 run keeps its cells) and prints a Markdown table of costs (F = fell) to stdout when done.
 """
 
@@ -40,11 +41,13 @@ def main() -> int:
     ap.add_argument("--ankle-feedback", choices=("on", "off"), required=True)
     ap.add_argument("--n", type=int, default=9)
     ap.add_argument("--limit", type=float, default=0.16)
+    ap.add_argument("--physics-hz", type=float, default=500.0)
     ap.add_argument("--out", type=Path)
     args = ap.parse_args()
-    out = args.out or Path("runs") / f"darwin_baseline_grid_ankle_{args.ankle_feedback}.json"
+    rate = "" if args.physics_hz == 500.0 else f"_{args.physics_hz:g}hz"
+    out = args.out or Path("runs") / f"darwin_baseline_grid_ankle_{args.ankle_feedback}{rate}.json"
     out.parent.mkdir(parents=True, exist_ok=True)
-    task = DarwinSlopes(ankle_feedback=args.ankle_feedback == "on")
+    task = DarwinSlopes(ankle_feedback=args.ankle_feedback == "on", physics_hz=args.physics_hz)
     values = np.linspace(-args.limit, args.limit, args.n)
     defaults = np.array(list(DarwinSlopes.parameters.values()))
     cells = []
