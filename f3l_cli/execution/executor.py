@@ -11,7 +11,9 @@ from __future__ import annotations
 
 import math
 import multiprocessing
+import os
 import signal
+import threading
 import time
 from concurrent.futures import Future, ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
@@ -84,11 +86,24 @@ class SerialExecutor:
 _WORKER_TASK = None
 
 
-def _init_worker(ref: TaskRef) -> None:
+def _init_worker(ref: TaskRef, parent: int) -> None:
     # Ctrl-C is the parent's to handle: it checkpoints and tells the workers to stop.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    threading.Thread(target=_exit_with, args=(parent,), daemon=True).start()
     global _WORKER_TASK
     _WORKER_TASK = ref.build()
+
+
+def _exit_with(parent: int) -> None:
+    """A parent killed with -9 cannot stop its workers; they notice and stop themselves."""
+    while True:
+        time.sleep(0.5)
+        try:
+            os.kill(parent, 0)
+        except ProcessLookupError:
+            os._exit(0)
+        except PermissionError:  # the pid was reused by someone else's process
+            os._exit(0)
 
 
 def _run(state, params) -> Outcome:
@@ -110,7 +125,7 @@ class ProcessExecutor:
     def _new_pool(self) -> ProcessPoolExecutor:
         context = multiprocessing.get_context("forkserver")
         return ProcessPoolExecutor(self.workers, mp_context=context, initializer=_init_worker,
-                                   initargs=(self.ref,))
+                                   initargs=(self.ref, os.getpid()))
 
     def submit(self, jobs: list[tuple[tuple, tuple]]) -> list[Future]:
         return [self._submit(state, params, RETRIES_AFTER_CRASH) for state, params in jobs]

@@ -145,3 +145,30 @@ def test_second_run_into_a_run_directory_is_refused(tmp_path):
     assert proc.returncode == 0
     again = f3l("run", STRUCTURE, "--run-dir", run_dir, check=False)
     assert again.returncode != 0 and "already holds a run" in again.stderr
+
+
+def _descendants(pid):
+    table = [line.split() for line in subprocess.run(["ps", "-eo", "pid=,ppid="], capture_output=True,
+                                                       text=True).stdout.splitlines()]
+    children, frontier = set(), {pid}
+    while frontier:
+        frontier = {int(p) for p, pp in table if int(pp) in frontier} - children
+        children |= frontier
+    return children
+
+
+def test_kill9_with_workers_leaves_no_processes_and_resumes(reference, tmp_path):
+    run_dir = tmp_path / "run"
+    proc = subprocess.Popen([*F3L, "run", str(STRUCTURE), "--run-dir", str(run_dir), "--workers", "2", *LONGER],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV)
+    assert _wait_for(_moment(run_dir, "first checkpoint"), proc)
+    workers = _descendants(proc.pid)
+    assert workers  # the forkserver and its workers
+    proc.kill()
+    proc.wait()
+    end = time.time() + 10
+    while time.time() < end and any(os.path.exists(f"/proc/{p}") for p in workers):
+        time.sleep(0.1)
+    assert not [p for p in workers if os.path.exists(f"/proc/{p}")], "worker processes outlived a kill -9"
+    f3l("resume", run_dir, "--workers", 2)
+    assert prints(run_dir)[0] == reference
