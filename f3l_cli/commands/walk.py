@@ -98,7 +98,9 @@ def plot_walk(result, path: Path, *, title: str, pivot=None) -> None:
     ax.legend(loc="best", fontsize=8)
     ax.grid(alpha=0.3)
     bx.plot(result.times, [math.degrees(h) for h in result.headings], label="heading θ")
-    bx.plot(result.times, [math.degrees(g) for g in result.goals], "--", label="goal θ_goal")
+    # the goal drawn on the heading's branch (θ + wrapped error), so a pivot's goal does not jump by 360°
+    goal = [math.degrees(h + math.remainder(g - h, 2 * math.pi)) for h, g in zip(result.headings, result.goals)]
+    bx.plot(result.times, goal, "--", label="goal θ_goal")
     bx.plot(result.times, result.a_turn, ":", label="A_turn (deg)")
     bx.set_xlabel("time (s)")
     bx.set_ylabel("degrees")
