@@ -3,6 +3,7 @@ every (s_frontal, s_lateral) cell over ±0.16 rad, with or without the ankle fee
 
 Usage: python benchmarks/darwin_baseline_grid.py --ankle-feedback on|off [--n 9] [--limit 0.16]
        [--physics-hz 500]
+       python benchmarks/darwin_baseline_grid.py --compare FIRST.json SECOND.json
 Writes runs/darwin_baseline_grid_ankle_<on|off>[_<rate>hz].json (rewritten after every cell, so a partial
 run keeps its cells) and prints a Markdown table of costs (F = fell) to stdout when done.
 """
@@ -36,14 +37,31 @@ def markdown(cells: list[dict], fronts, laterals) -> str:
     return "\n".join(lines)
 
 
+def compare(first: Path, second: Path) -> int:
+    """Mean cost difference first − second over matching cells, and how many cells each wins."""
+    a, b = (json.loads(p.read_text())["cells"] for p in (first, second))
+    key = lambda c: (round(c["s_frontal"], 6), round(c["s_lateral"], 6))  # noqa: E731
+    other = {key(c): c["cost"] for c in b}
+    diff = np.array([c["cost"] - other[key(c)] for c in a if key(c) in other])
+    print(f"{first} − {second}: mean {diff.mean():+.4g} over {diff.size} cells; "
+          f"lower in {(diff < 0).sum()}, higher in {(diff > 0).sum()}")
+    return 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--ankle-feedback", choices=("on", "off"), required=True)
+    ap.add_argument("--compare", nargs=2, type=Path, metavar=("FIRST.json", "SECOND.json"),
+                    help="compare two finished grids instead of running one")
+    ap.add_argument("--ankle-feedback", choices=("on", "off"))
     ap.add_argument("--n", type=int, default=9)
     ap.add_argument("--limit", type=float, default=0.16)
     ap.add_argument("--physics-hz", type=float, default=500.0)
     ap.add_argument("--out", type=Path)
     args = ap.parse_args()
+    if args.compare:
+        return compare(*args.compare)
+    if args.ankle_feedback is None:
+        ap.error("--ankle-feedback on|off is required (or --compare)")
     rate = "" if args.physics_hz == 500.0 else f"_{args.physics_hz:g}hz"
     out = args.out or Path("runs") / f"darwin_baseline_grid_ankle_{args.ankle_feedback}{rate}.json"
     out.parent.mkdir(parents=True, exist_ok=True)
