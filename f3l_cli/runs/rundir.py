@@ -148,7 +148,10 @@ class RunDir:
     def open(cls, path: str | Path, lock: bool = True) -> "RunDir":
         path = Path(path)
         if not (path / "run.json").exists():
-            raise RunDirError(f"{path} is not an f3l run directory (no run.json)")
+            started = path.is_dir() and (path / "lock").exists()
+            raise RunDirError(f"{path} is not an f3l run directory (no run.json)"
+                              + ("; its run was stopped before it began: start it again with "
+                                 f"`f3l run STRUCTURE --run-dir {path}`" if started else ""))
         rd = cls(path)
         info = rd.info()
         if info.get("format") != RUN_FORMAT:
