@@ -18,7 +18,7 @@ test: $(VENV)/.installed
 	$(VENV)/bin/python -m pytest -q
 
 demo: $(VENV)/.installed
-	$(VENV)/bin/f3l bench crkr --problem triangular --rollouts 900 --split none --split 300 --repeats 2 --json runs/demo/bench.json --plots runs/demo
+	scripts/demo.sh
 
 bench: $(VENV)/.installed
 	benchmarks/chapter3.sh

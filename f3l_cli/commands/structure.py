@@ -24,7 +24,7 @@ def run(structure: Path = typer.Argument(..., help="The YAML learning structure.
         run_dir: Optional[Path] = typer.Option(None, "--run-dir", help="Exact run directory (new or empty)."),
         seed: Optional[int] = typer.Option(None, "--seed", help="Root seed (overrides the structure's)."),
         workers: int = typer.Option(1, "--workers", min=1, help="Local worker processes for rollouts."),
-        executor: str = typer.Option("local", "--executor", help="Only 'local' is available (Ray is not installed)."),
+        executor: str = typer.Option("local", "--executor", help="Only 'local' (a local process pool, see --workers) is implemented."),
         set_: List[str] = typer.Option([], "--set", help="Override a key: dotted.key=value (value is YAML)."),
         ) -> None:
     """Validate, compile and run every step, checkpointing and recording; prints the run directory."""
