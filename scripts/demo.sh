@@ -9,9 +9,9 @@ out=runs/demo
 mkdir -p "$out"
 
 echo "== 1. F3L: learn the robot-shaped structure (8 steps, mutual and partial learning)" >&2
-run=$($f3l run learning_structures/synthetic_robot.yaml --out "$out" --workers 2)
+run=$($f3l run learning_structures/synthetic_robot.yaml --out "$out")
 echo "== 2. evaluate the learned mix against the baseline on a 9x9 slope grid" >&2
-$f3l evaluate "$run" --out "$run/report" --workers 2 > /dev/null
+$f3l evaluate "$run" --out "$run/report" > /dev/null
 echo "== 3. DARwIn-OP, default gait (no learning): 40 s onto a 0.06 rad uphill slope, where it falls" >&2
 $f3l walk --s-frontal -0.06 --fade 25 --hold 15 --plot "$out/walk.png" --record "$out/walk.mcap" \
   --json "$out/walk.json" > /dev/null
