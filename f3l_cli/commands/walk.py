@@ -126,6 +126,9 @@ def walk(
     physics_hz: float = typer.Option(500.0, "--physics-hz", help="Physics rate (Hz); a multiple of 125."),
     solver_iterations: int = typer.Option(50, "--solver-iterations"),
     full_body: bool = typer.Option(False, "--full-body", help="Servo the arms and head too (20 joints; slower)."),
+    servo_noise: float = typer.Option(0.0, "--servo-noise", help="Gaussian noise on each servo target (rad, std)."),
+    imu_noise: float = typer.Option(0.0, "--imu-noise", help="Gaussian noise on the IMU angles and yaw rate (rad, std)."),
+    noise_seed: int = typer.Option(0, "--noise-seed", help="Seed of the sensor and actuator noise."),
     gui: bool = typer.Option(False, "--gui", help="Show PyBullet's window (needs a display); runs at real time."),
     record: Optional[Path] = typer.Option(None, "--record", help="Write MCAP telemetry (Foxglove) here."),
     plot: Optional[Path] = typer.Option(None, "--plot", help="Write the trajectory plot (PNG) here."),
@@ -151,6 +154,9 @@ def walk(
         raise InputError(f"--physics-hz must be a multiple of 125 between 125 and 2000, got {physics_hz}")
     if solver_iterations < 1:
         raise InputError("--solver-iterations must be ≥ 1")
+    for name, value in (("--servo-noise", servo_noise), ("--imu-noise", imu_noise)):
+        if not math.isfinite(value) or value < 0:
+            raise InputError(f"{name} must be a standard deviation ≥ 0 (rad), got {value}")
     if heading_goal is not None and pivot is not None:
         raise InputError("give --heading-goal or --pivot, not both")
     for out in (record, plot, json_path):
@@ -169,7 +175,8 @@ def walk(
         switches=FeedbackSwitches(ankle_pitch=not no_ankle_feedback, ankle_roll=not no_ankle_feedback,
                                   direction=not no_direction_feedback),
         heading_goal=goal_fn, physics_hz=physics_hz, solver_iterations=solver_iterations,
-        rigid_upper=not full_body, gui=gui)
+        rigid_upper=not full_body, gui=gui,
+        noise=episode.Noise(imu_rad=imu_noise, servo_rad=servo_noise, seed=noise_seed))
     terrain.gravity(s_frontal, s_lateral)  # validates the slopes before anything starts
 
     recorder = None
@@ -194,7 +201,8 @@ def walk(
     summary.update({"s_frontal": s_frontal, "s_lateral": s_lateral, "heading_goal": goal_text,
                     "params": config.params, "ankle_feedback": not no_ankle_feedback,
                     "direction_feedback": not no_direction_feedback, "physics_hz": physics_hz,
-                    "solver_iterations": solver_iterations})
+                    "solver_iterations": solver_iterations,
+                    "noise": {"servo_rad": servo_noise, "imu_rad": imu_noise, "seed": noise_seed}})
     if plot is not None:
         title = (f"s_frontal {s_frontal:+.3f}, s_lateral {s_lateral:+.3f}, goal {goal_text}: "
                  f"{'fell at %.1f s' % result.fall_time if result.fell else 'no fall'}, cost {result.cost:.3g}")

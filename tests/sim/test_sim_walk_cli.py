@@ -65,7 +65,8 @@ def test_the_telemetry_reads_back_at_the_control_rate(walked):
 @pytest.mark.parametrize("args, message", [
     (["--param", "nope=1"], "unknown parameter"), (["--param", "O_hPitch"], "NAME=VALUE"),
     (["--s-frontal", "2"], "within ±1"), (["--heading-goal", "a:b"], "--heading-goal"),
-    (["--physics-hz", "300"], "multiple of 125"), (["--json", "missing/dir/x.json"], "does not exist")])
+    (["--physics-hz", "300"], "multiple of 125"), (["--json", "missing/dir/x.json"], "does not exist"),
+    (["--servo-noise", "-0.1"], "standard deviation")])
 def test_user_mistakes_give_one_error_line_and_no_traceback(args, message, tmp_path):
     done = f3l("walk", "--duration", "1", *args, cwd=tmp_path)
     assert done.returncode != 0
