@@ -200,7 +200,7 @@ class _Round:
         self.c_mean[m], self.c_abs[m] = c_mean, c_abs
         self.diag_mean[m], self.diag_abs[m] = kss + lam * c_mean, kss + lam * c_abs
         if not self.naive:
-            k_col = self.kernel.gram(self.states[:m], s[None])[:, 0]
+            k_col = self.kernel_columns(s[None])[:, 0]
             l, pivot = self.f_mean.add(k_col, self.diag_mean[m], floor)
             self.Z[m] = (gamma - l @ self.Z[:m]) / pivot
             if self.f_abs is not self.f_mean:
