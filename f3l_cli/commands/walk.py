@@ -135,7 +135,8 @@ def walk(
     json_path: Optional[Path] = typer.Option(None, "--json", help="Write the summary JSON here (it also goes to stdout)."),
 ) -> None:
     """Walk one episode and report: fell, fall_time, distance_forward, heading error, cost, speed."""
-    from f3l_cli.sim import episode, terrain
+    from f3l_cli.sim import episode
+    from f3l_cli.sim.cost import physics_substeps
     from f3l_cli.sim.feedback import FeedbackSwitches
     from f3l_cli.sim.robot import URDF_FULL, URDF_RIGID_UPPER
 
@@ -149,9 +150,7 @@ def walk(
         raise InputError(f"--duration must be > 0 seconds, got {duration}")
     if (fade + hold if duration is None else duration) <= 0:
         raise InputError("the episode is empty: give --duration or a positive --fade/--hold")
-    substeps = physics_hz * episode.CONTROL_DT
-    if not (100 <= physics_hz <= 2000) or abs(substeps - round(substeps)) > 1e-9:
-        raise InputError(f"--physics-hz must be a multiple of 125 between 125 and 2000, got {physics_hz}")
+    physics_substeps(physics_hz)
     if solver_iterations < 1:
         raise InputError("--solver-iterations must be ≥ 1")
     for name, value in (("--servo-noise", servo_noise), ("--imu-noise", imu_noise)):
@@ -177,7 +176,6 @@ def walk(
         heading_goal=goal_fn, physics_hz=physics_hz, solver_iterations=solver_iterations,
         rigid_upper=not full_body, gui=gui,
         noise=episode.Noise(imu_rad=imu_noise, servo_rad=servo_noise, seed=noise_seed))
-    terrain.gravity(s_frontal, s_lateral)  # validates the slopes before anything starts
 
     recorder = None
     on_step = None

@@ -3,8 +3,9 @@
 A rollout is independent of every other given the policy, so an executor only maps
 ``(state, parameters)`` to a cost. Results come back in submission order and the step trains on
 them in that order, which is why the worker count never changes a result. A task that raises or
-returns a non-finite or non-positive cost gives a failed outcome, never an exception; a worker
-process that dies is replaced and its rollouts retried.
+returns a non-finite or negative cost gives a failed outcome, never an exception (a zero cost is a
+valid evaluation, though no unit can learn from it); a worker process that dies is replaced and
+its rollouts retried.
 """
 
 from __future__ import annotations
@@ -58,9 +59,9 @@ def evaluate(task, state: tuple[float, ...], params: tuple[float, ...]) -> Outco
     wall = time.perf_counter() - start
     if not math.isfinite(cost):
         return Outcome(None, f"task returned a non-finite cost ({cost})", wall)
-    if cost <= 0:
-        return Outcome(None, f"task returned a non-positive cost ({cost}); CrKR needs costs > 0", wall)
-    return Outcome(cost, None, wall)
+    if cost < 0:
+        return Outcome(None, f"task returned a negative cost ({cost}); costs are ≥ 0", wall)
+    return Outcome(cost, None, wall)  # a cost of 0 is a valid evaluation; learning refuses it (StepRun.tell)
 
 
 class SerialExecutor:

@@ -5,7 +5,7 @@ from __future__ import annotations
 from f3l_cli.f3l.structure import Plan, StepPlan
 
 
-def _label(plan: Plan, step: StepPlan) -> str:
+def _label(step: StepPlan) -> str:
     if step.kind == "learn":
         learn = " + ".join(u.primitive for u in step.learn)
         mode = "mutual " if len(step.learn) > 1 else ""
@@ -23,7 +23,7 @@ def text(plan: Plan) -> str:
     for step in plan.steps:
         after = f"after {', '.join(step.after)}" if step.after else "first"
         samples = f", samplesToStop {step.settings.samplesToStop}" if step.kind == "learn" else ""
-        lines.append(f"  step {step.id} [{after}] {_label(plan, step)}{samples}")
+        lines.append(f"  step {step.id} [{after}] {_label(step)}{samples}")
     lines.append("  result: " + " (+) ".join(f"{n}@{v}" for n, v in plan.result))
     return "\n".join(lines)
 
@@ -35,7 +35,7 @@ def _node(step_id: str) -> str:
 def mermaid(plan: Plan) -> str:
     lines = ["flowchart TD"]
     for step in plan.steps:
-        label = _label(plan, step).replace('"', "'")
+        label = _label(step).replace('"', "'")
         shape = ('["', '"]') if step.kind == "learn" else ('{{"', '"}}')
         lines.append(f'  {_node(step.id)}{shape[0]}{step.id}: {label}{shape[1]}')
     for step in plan.steps:
@@ -47,7 +47,7 @@ def mermaid(plan: Plan) -> str:
 def dot(plan: Plan) -> str:
     lines = ["digraph structure {", "  rankdir=TB;"]
     for step in plan.steps:
-        label = _label(plan, step).replace('"', "'")
+        label = _label(step).replace('"', "'")
         shape = "box" if step.kind == "learn" else "hexagon"
         lines.append(f'  {_node(step.id)} [shape={shape}, label="{step.id}: {label}"];')
     for step in plan.steps:

@@ -177,7 +177,9 @@ class StepRun:
         records = []
         for j, (index, outcome) in enumerate(zip(batch.indices, outcomes)):
             record = {"index": index, "cost": outcome.cost, "error": outcome.error, "units": {}}
-            if outcome.cost is None:
+            if outcome.cost == 0.0:
+                record["error"] = "task returned a cost of 0; CrKR learns only from costs > 0"
+            if outcome.cost is None or outcome.cost == 0.0:
                 self.failed += 1
                 record["status"] = "failed"
             else:

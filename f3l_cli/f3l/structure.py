@@ -520,7 +520,7 @@ class _Compiler:
         sig = Signature(tuple(sorted({i for s in known for i in s.states})),
                         tuple(sorted({i for s in known for i in s.parameters})))
         self._declare(m.into, sig, signatures, path + ("into",))
-        if m.combine != "oplus" or any(s.states != sig.states for s in known) or \
+        if m.combine != "oplus" or any(set(s.states) != set(sig.states) for s in known) or \
                 any((n, v) in self._composite for n, v in inputs):
             self._composite.add((m.into, sid))
         self._record(sid, (m.into,), writers)

@@ -100,6 +100,7 @@ def evaluate_run(path: str | Path, *, step: str | None = None, grid: list[str] =
     folder.mkdir(parents=True, exist_ok=True)
     write_json(folder / "grid.json", report)
     if json_path:
+        Path(json_path).parent.mkdir(parents=True, exist_ok=True)
         write_json(Path(json_path), report)
     with open(folder / "grid.csv", "w", newline="") as f:
         w = csv.writer(f)

@@ -21,12 +21,16 @@ def start(structure: Path, *, out: Path | None, run_dir: Path | None, seed: int 
           overrides: list[str], argv: list[str], progress: bool | None = None) -> RunDir:
     plan = compile_file(structure, overrides, seed)
     rd = RunDir.create(plan.name, out=out, run_dir=run_dir)
-    rd.start(Path(structure).read_text(encoding="utf-8"), str(structure), plan.resolved(), plan.seed,
-             list(overrides), plan.search_path, argv, workers)
-    print(f"run directory: {rd.path}", file=sys.stderr, flush=True)
-    recorder = RunRecorder.create(rd.recording)
-    recorder.log.metadata("run", {"structure": str(structure), "seed": str(plan.seed),
-                                  "resolved": json.dumps(plan.resolved())})
+    try:
+        rd.start(Path(structure).read_text(encoding="utf-8"), str(structure), plan.resolved(), plan.seed,
+                 list(overrides), plan.search_path, argv, workers)
+        print(f"run directory: {rd.path}", file=sys.stderr, flush=True)
+        recorder = RunRecorder.create(rd.recording)
+        recorder.log.metadata("run", {"structure": str(structure), "seed": str(plan.seed),
+                                      "resolved": json.dumps(plan.resolved())})
+    except BaseException:
+        rd.unlock()  # _execute owns the lock from here on; before it, release it ourselves
+        raise
     _execute(plan, rd, workers, recorder, ({}, {}), progress)
     return rd
 
@@ -46,16 +50,21 @@ def load_plan(rd: RunDir) -> Plan:
 
 def resume(path: Path, *, workers: int, argv: list[str], progress: bool | None = None) -> RunDir:
     rd = RunDir.open(path)
-    info = rd.info()
-    if info["status"] == "COMPLETED":
-        print(f"{rd.path}: already complete; nothing to resume", file=sys.stderr)
-        return rd
-    plan = load_plan(rd)
-    replay = recorded(rd.recording)
-    recorder = RunRecorder.reopen(rd.recording, keep_for_resume(rd))
-    sessions = info.get("sessions", []) + [{"argv": argv, "started": utc_now(), "workers": workers,
-                                            "resumed_from": info["status"]}]
-    rd.update_info(status="RUNNING", sessions=sessions, error=None)
+    try:
+        info = rd.info()
+        if info["status"] == "COMPLETED":
+            print(f"{rd.path}: already complete; nothing to resume", file=sys.stderr)
+            rd.unlock()
+            return rd
+        plan = load_plan(rd)
+        replay = recorded(rd.recording)
+        recorder = RunRecorder.reopen(rd.recording, keep_for_resume(rd))
+        sessions = info.get("sessions", []) + [{"argv": argv, "started": utc_now(), "workers": workers,
+                                                "resumed_from": info["status"]}]
+        rd.update_info(status="RUNNING", sessions=sessions, error=None)
+    except BaseException:
+        rd.unlock()  # _execute owns the lock from here on; before it, release it ourselves
+        raise
     print(f"resuming {rd.path} (was {info['status']}; completed steps: "
           f"{', '.join(rd.completed_steps()) or 'none'})", file=sys.stderr, flush=True)
     _execute(plan, rd, workers, recorder, replay, progress)

@@ -15,7 +15,11 @@ W_E = 0.5 weighs direction and speed alike; V_max = 0.1 m/s is above the default
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+from f3l_cli.errors import InputError
 
 CONTROL_DT = 0.008
 CYCLE_STEPS = 120
@@ -23,6 +27,16 @@ T_CYCLE = CONTROL_DT * CYCLE_STEPS
 W_E = 0.5
 V_MAX = 0.1
 MAXIMUM_COST = 1.804  # CrKR++ rejects rollouts above this (Appendix B)
+
+
+def physics_substeps(physics_hz: float) -> int:
+    """Physics steps per 8 ms control step; a rate that does not divide the step is refused,
+    since the controller and the cost would then assume time that was never simulated."""
+    substeps = physics_hz * CONTROL_DT
+    if not (math.isfinite(substeps) and 125 <= physics_hz <= 2000 and abs(substeps - round(substeps)) < 1e-9):
+        raise InputError(f"the physics rate must be a multiple of 125 Hz between 125 and 2000 "
+                         f"(the control step is 8 ms), got {physics_hz}")
+    return int(round(substeps))
 
 
 def final_cost(c: float) -> float:

@@ -161,7 +161,7 @@ def run(config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = No
     wall0 = time.perf_counter()
     rng = np.random.default_rng(config.noise.seed)
     goal_fn = config.heading_goal or constant_heading(0.0)
-    substeps = max(1, round(config.physics_hz * CONTROL_DT))
+    substeps = cost_mod.physics_substeps(config.physics_hz)
     cid = world.fresh(physics_hz=config.physics_hz, solver_iterations=config.solver_iterations,
                       gravity=terrain.gravity(0.0, 0.0), gui=config.gui)
     robot = Robot(cid, rigid_upper=config.rigid_upper)

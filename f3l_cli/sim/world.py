@@ -11,7 +11,6 @@ import os
 import sys
 
 _client: int | None = None
-_client_gui = False
 
 
 @contextlib.contextmanager
@@ -40,11 +39,10 @@ p = pybullet
 
 def client(gui: bool = False) -> int:
     """The process-wide PyBullet client (DIRECT unless gui is asked for on first use)."""
-    global _client, _client_gui
+    global _client
     if _client is None or not p.isConnected(_client):
         with quiet():
             _client = p.connect(p.GUI if gui else p.DIRECT)
-        _client_gui = gui
     return _client
 
 

@@ -12,6 +12,7 @@ import math
 import numpy as np
 
 from f3l_cli.errors import InputError
+from f3l_cli.sim.cost import physics_substeps
 from f3l_cli.sim.defaults import DEFAULTS, GAIT_PARAMETERS
 
 
@@ -30,8 +31,9 @@ class DarwinSlopes:
                 raise InputError(f"{name} must be a finite number of seconds ≥ 0, got {value}")
         if fade_s + hold_s < 1.0:
             raise InputError("fade_s + hold_s must be at least 1 s (one reward cycle is 0.96 s)")
-        if not (100.0 <= physics_hz <= 2000.0) or int(solver_iterations) < 1:
-            raise InputError("physics_hz must be in [100, 2000] and solver_iterations ≥ 1")
+        physics_substeps(physics_hz)
+        if int(solver_iterations) < 1:
+            raise InputError(f"solver_iterations must be ≥ 1, got {solver_iterations}")
         for name, value in (("imu_noise", imu_noise), ("fsr_noise", fsr_noise), ("servo_noise", servo_noise)):
             if not math.isfinite(value) or value < 0:
                 raise InputError(f"{name} must be a standard deviation ≥ 0, got {value}")

@@ -30,12 +30,16 @@ class Reach:
 
 
 class Faulty(Reach):
-    """Raises for some states, returns NaN for others."""
+    """Raises for some states, returns NaN, a negative cost or exactly 0 for others."""
     def cost(self, state, params):
         if state[0] > 0.9:
             raise RuntimeError("simulator exploded")
         if state[0] < -0.9:
             return float("nan")
+        if -0.85 < state[0] < -0.8:
+            return -1.0
+        if 0.8 < state[0] < 0.85:
+            return 0.0
         return super().cost(state, params)
 '''
 
@@ -107,8 +111,11 @@ def test_faulty_task_records_failures_and_keeps_learning(project):
     from f3l_cli.recording.mcap_io import read_messages
     failed = [m for _, _, m in read_messages(cwd / "run" / "recording.mcap", ["/f3l/rollout"]) if m["status"] == "failed"]
     assert len(failed) == step["failed"]
-    assert {m["error"].split(":")[0] for m in failed} == {"task raised RuntimeError", "task returned a non-finite cost (nan)"}
-    assert all(m["cost"] is None for m in failed)
+    assert {m["error"].split(";")[0].split(":")[0] for m in failed} == {
+        "task raised RuntimeError", "task returned a non-finite cost (nan)", "task returned a negative cost (-1.0)",
+        "task returned a cost of 0"}
+    assert all(m["cost"] is None for m in failed if "cost of 0" not in m["error"])
+    assert all(m["cost"] == 0.0 for m in failed if "cost of 0" in m["error"])
     assert "Traceback" not in run.stderr
     # too many failures stop the run with a message, keeping the checkpoint
     bad = f3l("run", folder / "faulty.yaml", "--run-dir", cwd / "run2", "--set", "defaults.maxFailedRollouts=3", cwd=cwd,

@@ -130,3 +130,22 @@ def test_a_merge_across_state_sets_cannot_be_learned_further():
     refused(text, "steps.5.learn[0]", "not learned further")
     ok = text.replace('learn: [both]}', 'learn: [both], from: {both: zero}}')
     assert [u.source for u in compile_text(ok).step("5").learn] == [None]
+
+
+def test_an_oplus_merge_of_primitives_declaring_their_states_in_another_order_stays_learnable():
+    text = """\
+    name: t
+    task: {performer: synthetic_robot}
+    defaults: {samplesToStop: 20}
+    primitives:
+      a: {states: [s_lateral, s_frontal], parameters: [O_hPitch]}
+      b: {states: [s_lateral, s_frontal], parameters: [O_kPitch]}
+      ab: {states: [s_frontal, s_lateral], parameters: [O_hPitch, O_kPitch]}
+    parameters: [O_hPitch, O_kPitch]
+    steps:
+      "1": {learn: [a, b]}
+      "2": {after: ["1"], merge: {sources: [a, b], into: ab}}
+      "3": {after: ["2"], learn: [ab]}
+    """
+    plan = compile_text(text)
+    assert [(u.primitive, u.source) for u in plan.step("3").learn] == [("ab", "2")]

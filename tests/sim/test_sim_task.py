@@ -36,7 +36,7 @@ def test_the_task_pickles_with_its_options():
     assert clone.options == task.options
 
 
-@pytest.mark.parametrize("options", [{"fade_s": -1}, {"hold_s": float("nan")}, {"physics_hz": 50},
+@pytest.mark.parametrize("options", [{"fade_s": -1}, {"hold_s": float("nan")}, {"physics_hz": 50}, {"physics_hz": 300},
                                      {"fade_s": 0, "hold_s": 0.5}, {"servo_noise": -0.1}])
 def test_bad_options_are_refused(options):
     with pytest.raises(InputError):
