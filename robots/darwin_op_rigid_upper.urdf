@@ -266,10 +266,6 @@
       <origin xyz="-0.001 -0.011 -0.027" rpy="0 0 0"/>
       <geometry><box size="0.105 0.066 0.013"/></geometry>
     </visual>
-    <collision>
-      <origin xyz="-0.001 -0.011 -0.027" rpy="0 0 0"/>
-      <geometry><box size="0.105 0.066 0.013"/></geometry>
-    </collision>
   </link>
   <link name="l_foot">
     <inertial>
@@ -281,10 +277,6 @@
       <origin xyz="-0.001 0.011 -0.027" rpy="0 0 0"/>
       <geometry><box size="0.105 0.066 0.013"/></geometry>
     </visual>
-    <collision>
-      <origin xyz="-0.001 0.011 -0.027" rpy="0 0 0"/>
-      <geometry><box size="0.105 0.066 0.013"/></geometry>
-    </collision>
   </link>
   <link name="neck">
     <inertial>

@@ -39,7 +39,7 @@ def _geometry(prim) -> tuple[str, list, list]:
     raise ValueError(f"unknown primitive {kind!r}")
 
 
-def _link(name: str, mass: float, com, inertia_e6, prims) -> list[str]:
+def _link(name: str, mass: float, com, inertia_e6, prims, collide: bool = True) -> list[str]:
     ixx, iyy, izz, ixy, ixz, iyz = (1e-6 * x for x in inertia_e6)
     out = [f"  <link name={quoteattr(name)}>",
            "    <inertial>",
@@ -48,7 +48,7 @@ def _link(name: str, mass: float, com, inertia_e6, prims) -> list[str]:
            f'      <inertia ixx="{ixx:.6g}" iyy="{iyy:.6g}" izz="{izz:.6g}" '
            f'ixy="{ixy:.6g}" ixz="{ixz:.6g}" iyz="{iyz:.6g}"/>',
            "    </inertial>"]
-    for tag in ("visual", "collision"):
+    for tag in ("visual", "collision") if collide else ("visual",):
         for prim in prims:
             geom, centre, rpy = _geometry(prim)
             out += [f"    <{tag}>", f'      <origin xyz="{_v(centre)}" rpy="{_v(rpy)}"/>',
@@ -95,9 +95,12 @@ def build(facts: dict, *, rigid_upper: bool) -> str:
     for side in ("l", "r"):
         pad_xml[side], pad_mass[side] = _pads(facts, side)
     for link, (mass, com, inertia) in facts["links"].items():
-        if link.endswith("_foot"):
+        foot = link.endswith("_foot")
+        if foot:
             mass -= pad_mass[link[0]]
-        out += _link(link, mass, com, inertia, facts["collisions"].get(link, []))
+        # The pads, 1 mm proud of the sole, are the foot's contact surface; the sole box itself
+        # never carried load, it only added contact rows to every solver iteration.
+        out += _link(link, mass, com, inertia, facts["collisions"].get(link, []), collide=not foot)
     for joint, (_, parent, child, xyz, axis, lower, upper) in facts["joints"].items():
         if rigid_upper and any(key in joint for key in UPPER_BODY):
             angle = facts["upper_body_posture"][joint]

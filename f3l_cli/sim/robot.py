@@ -97,14 +97,17 @@ class Robot:
         p.resetBasePositionAndOrientation(self.body, base_pos, base_orn, physicsClientId=self.cid)
         p.resetBaseVelocity(self.body, [0, 0, 0], [0, 0, 0], physicsClientId=self.cid)
 
-    def imu(self) -> Imu:
-        _, orn = self.torso_pose()
+    def imu(self, orn: Sequence[float] | None = None) -> Imu:
+        """Torso orientation and angular velocity; pass the torso orientation if already read."""
+        if orn is None:
+            _, orn = self.torso_pose()
         _, ang = p.getBaseVelocity(self.body, physicsClientId=self.cid)
         return Imu(np.array(p.getEulerFromQuaternion(orn)), np.array(ang))
 
-    def tilt(self) -> float:
+    def tilt(self, orn: Sequence[float] | None = None) -> float:
         """Angle (rad) between the torso's z axis and the world's (the ground normal)."""
-        _, orn = self.torso_pose()
+        if orn is None:
+            _, orn = self.torso_pose()
         z_axis_z = p.getMatrixFromQuaternion(orn)[8]
         return float(np.arccos(np.clip(z_axis_z, -1.0, 1.0)))
 
@@ -150,8 +153,8 @@ class Robot:
         per_link: dict[int, float] = {}
         for c in p.getContactPoints(self.body, self.ground, physicsClientId=self.cid):
             per_link[c[3]] = per_link.get(c[3], 0.0) + c[9]
-        values = np.vectorize(lambda i: per_link.get(int(i), 0.0))(self._pad_ids)
-        return PadForces(values)
+        values = [per_link.get(int(i), 0.0) for i in self._pad_ids.ravel()]
+        return PadForces(np.array(values).reshape(self._pad_ids.shape))
 
     # --- placing -----------------------------------------------------------------------------
     def place(self, angles: Mapping[str, float], yaw: float = 0.0) -> None:

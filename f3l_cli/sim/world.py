@@ -11,6 +11,7 @@ import os
 import sys
 
 _client: int | None = None
+CONTACT_BREAKING_M = 0.001
 
 
 @contextlib.contextmanager
@@ -50,7 +51,10 @@ def fresh(*, physics_hz: float, solver_iterations: int, gravity, gui: bool = Fal
     """Reset the client to an empty world with the given physics settings; returns the client id."""
     cid = client(gui)
     p.resetSimulation(physicsClientId=cid)
+    # Contacts are kept from 1 mm apart (PyBullet's default is 20 mm): the swing foot clears the
+    # ground by only 3-4 mm, so the default made its pads speculative contacts at every step.
     p.setPhysicsEngineParameter(fixedTimeStep=1.0 / physics_hz, numSolverIterations=solver_iterations,
-                                numSubSteps=0, deterministicOverlappingPairs=1, physicsClientId=cid)
+                                numSubSteps=0, deterministicOverlappingPairs=1,
+                                contactBreakingThreshold=CONTACT_BREAKING_M, physicsClientId=cid)
     p.setGravity(*map(float, gravity), physicsClientId=cid)
     return cid
