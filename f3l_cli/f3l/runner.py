@@ -267,11 +267,12 @@ def keep_for_resume(rundir: RunDir):
 
 
 def fingerprints(plan: Plan, rundir: RunDir) -> dict[str, dict]:
-    """SHA-256 per primitive of the final policy (the plan's result)."""
+    """SHA-256 per primitive of the final policy (the plan's result), for the steps completed so far."""
+    completed = set(rundir.completed_steps())
     out = {}
     for name, version in plan.result:
-        summary = rundir.step_summary(version)
-        out[name] = {"sha256": summary["primitives"][name], "step": version}
+        if version in completed:
+            out[name] = {"sha256": rundir.step_summary(version)["primitives"][name], "step": version}
     return out
 
 

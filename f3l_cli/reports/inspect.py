@@ -12,6 +12,7 @@ from f3l_cli.runs.rundir import RunDir
 def describe(path: str | Path) -> dict:
     rd = RunDir.open(path, lock=False)
     info = rd.info()
+    from f3l_cli.f3l.runner import fingerprints
     from f3l_cli.runs.session import load_plan
     plan = load_plan(rd)
     completed = set(rd.completed_steps())
@@ -37,10 +38,7 @@ def describe(path: str | Path) -> dict:
     out = {"run_dir": str(rd.path), "name": info["name"], "status": status, "seed": info["seed"],
            "started": info["started"], "stopped": info["stopped"], "error": info.get("error"),
            "sessions": len(info.get("sessions", [])), "provenance": info["provenance"], "steps": steps}
-    out["primitives"] = {}
-    for name, version in plan.result:
-        if version in completed:
-            out["primitives"][name] = {"sha256": rd.step_summary(version)["primitives"][name], "step": version}
+    out["primitives"] = fingerprints(plan, rd)
     try:
         rec = scan_report(rd.recording)
         out["recording"] = {"path": str(rd.recording), "complete": rec.complete, "messages": rec.topics,
