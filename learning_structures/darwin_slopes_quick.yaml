@@ -68,9 +68,11 @@ steps:
     # the scan (benchmarks/darwin_scan.py, experiment 4), trusted (cost 0.002), then refined.
     # Downhill needs nothing (the defaults cost 0.09-0.10 there): the range stops at +0.02; it
     # reaches -0.20 so that -0.16, the grid's steepest row, is not at its edge [5].
+    # 314 new samples + the 6 hints = 8 full rounds of 40: the step ends on a round's update,
+    # the policy its last test walked (320 closed a 6-sample round at the finish, untested).
     learn: [frontalA]
     ranges: {s_frontal: [-0.20, 0.02], s_lateral: 0}
-    settings: {varianceMultiplier: 16, samplesToStop: 320}
+    settings: {varianceMultiplier: 16, samplesToStop: 314}
     hints:
       frontalA:
         - {state: {s_frontal: -0.16}, parameters: {O_hPitch: -35, O_kPitch: -5, O_aPitch: 2}, cost: 0.002}
