@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib
 import sys
+from typing import Optional
 
 import typer
 
@@ -14,13 +15,30 @@ app = typer.Typer(
     help="Structured robot motion learning with CrKR++ and the F3L framework.",
     no_args_is_help=True,
     pretty_exceptions_show_locals=False,
-    add_completion=False,
+    rich_markup_mode=None,  # plain help: fits 80 columns, and flags show no value type
 )
 
 # Each module defines register(app), adding its commands.
-COMMAND_MODULES = ("bench", "walk", "structure", "policy", "check_task")
+COMMAND_MODULES = ("bench", "walk", "structure", "runs", "policy", "check_task")
 for _name in COMMAND_MODULES:
     importlib.import_module(f"f3l_cli.commands.{_name}").register(app)
+
+
+def _version(value: bool) -> None:
+    if value:
+        from f3l_cli import __version__
+        from f3l_cli.runs.rundir import provenance
+        git = provenance()["git"]
+        where = f" (git {git['commit'][:12]}{', dirty' if git['dirty'] else ''})" if git["commit"] else ""
+        typer.echo(f"f3l {__version__}{where}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(version: Optional[bool] = typer.Option(None, "--version", callback=_version, is_eager=True,
+                                                  help="Print the version and exit.")) -> None:
+    """Structured robot motion learning with CrKR++ and the F3L framework (add --verbose to any
+    command for a traceback on errors)."""
 
 
 def main() -> None:

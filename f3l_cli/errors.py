@@ -35,3 +35,9 @@ class RunDirError(F3lError):
 
 class RecordingError(F3lError):
     """An MCAP recording is truncated, foreign, or of an incompatible version."""
+
+
+class Interrupted(F3lError):
+    """Stopped by the user (Ctrl-C, SIGTERM); says what was kept and how to go on."""
+
+    exit_code = 130

@@ -3,8 +3,9 @@
 A rollout is independent of every other given the policy, so an executor only maps
 ``(state, parameters, seed)`` to an outcome. Results come back in submission order and the
 step trains on them in that order, which is why the worker count never changes a result. A
-task that raises or returns anything but a finite cost ≥ 0 gives a failed outcome, never an
-exception (a zero cost is a valid evaluation, though no unit can learn from it).
+task that raises or returns anything but a finite number ≥ 0 gives a failed outcome, never an
+exception (a zero cost is a valid evaluation, though no unit can learn from it); when it raised,
+the outcome keeps the traceback, which the recording stores with the rollout.
 
 The seed is the rollout's place in the run's seed tree (``f3l_cli.f3l.step.task_seed``). A
 task whose ``cost`` (or ``summary``) takes a keyword ``rng`` is given
@@ -21,10 +22,12 @@ from __future__ import annotations
 import functools
 import inspect
 import math
+import numbers
 import os
 import signal
 import threading
 import time
+import traceback
 from concurrent.futures import Future
 from dataclasses import dataclass
 from typing import Callable
@@ -36,6 +39,7 @@ from f3l_cli.tasks.registry import add_search_path, task_class
 
 Seed = tuple[int, ...]  # (root seed, *spawn key): plain integers, so it crosses any process boundary
 EXECUTORS = ("local", "ray")
+MAX_TRACEBACK = 8000  # characters of a task's traceback kept with its failed rollout (the end of it)
 
 
 @dataclass(frozen=True)
@@ -57,6 +61,7 @@ class Outcome:
     error: str | None
     wall_s: float
     info: dict | None = None  # the task's `summary` beyond the cost (e.g. fell, thesis_cost)
+    traceback: str | None = None  # where the task raised, when it did
 
 
 def generator(seed: Seed) -> np.random.Generator:
@@ -83,17 +88,18 @@ def _takes_rng(function) -> bool:
 
 
 def cost_error(value) -> str | None:
-    """Why a task's return value is not a cost (None when it is one)."""
-    if isinstance(value, (str, bytes, bool)) or value is None:
-        return f"task returned {type(value).__name__} {value!r}, not a number"
-    try:
-        cost = float(value)
-    except (TypeError, ValueError):
-        return f"task returned {type(value).__name__}, not a number"
+    """Why a task's return value is not a cost (None when it is one): a real number (or a 0-d
+    numeric array), finite and not negative. Text that looks like a number is refused."""
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
+        value = value.item()
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        shown = type(value).__name__ + (f" {value!r}" if isinstance(value, (str, bytes, np.ndarray)) else "")
+        return f"task returned {shown}, not a number"
+    cost = float(value)
     if not math.isfinite(cost):
         return f"task returned a non-finite cost ({cost})"
     if cost < 0:
-        return f"task returned a negative cost ({cost}); costs are ≥ 0"
+        return f"task returned a negative cost ({cost}); costs must be > 0 to learn from"
     return None
 
 
@@ -111,8 +117,9 @@ def evaluate(task, state: tuple[float, ...], params: tuple[float, ...], seed: Se
         if is_summary:
             info = dict(value)
             value = info.pop("cost")
-    except Exception as exc:  # user code: record it and go on
-        return Outcome(None, f"task raised {type(exc).__name__}: {exc}"[:500], time.perf_counter() - start)
+    except Exception as exc:  # user code: record it (with where it raised) and go on
+        return Outcome(None, f"task raised {type(exc).__name__}: {exc}"[:500], time.perf_counter() - start,
+                       traceback=traceback.format_exc()[-MAX_TRACEBACK:])
     wall = time.perf_counter() - start
     error = cost_error(value)
     if error:

@@ -12,6 +12,8 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import zipfile
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -136,6 +138,6 @@ def read_npz(path: str | os.PathLike) -> tuple[dict[str, np.ndarray], dict]:
             meta = json.loads(data["__meta__"].tobytes().decode())
     except FileNotFoundError:
         raise RunDirError(f"{path}: missing") from None
-    except (OSError, ValueError, KeyError, EOFError) as exc:
+    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error) as exc:
         raise RunDirError(f"{path}: damaged or not an f3l file ({exc})") from None
     return arrays, meta

@@ -12,6 +12,7 @@ what the step asks for again, bit for bit) instead of re-run: the robot's time i
 from __future__ import annotations
 
 import signal
+import sys
 import time
 from collections import deque
 from concurrent.futures import FIRST_COMPLETED, Future, wait
@@ -19,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from f3l_cli.errors import F3lError
+from f3l_cli.errors import Interrupted
 from f3l_cli.execution.executor import Outcome
 from f3l_cli.f3l.operations import branch, merge
 from f3l_cli.f3l.step import Batch, StepRun, TaskFrame
@@ -29,14 +30,13 @@ from f3l_cli.runs.progress import rollouts_left
 from f3l_cli.runs.rundir import RunDir, utc_now
 
 
-class Interrupted(F3lError):
-    """The run was stopped by a signal after checkpointing; ``f3l resume`` continues it."""
-
-    exit_code = 130
+MAX_LOGGED_TRACEBACKS = 5  # per session; every one is in the recording anyway
 
 
 class StopSignals:
-    """SIGINT/SIGTERM set a flag the runner checks between batches (a second Ctrl-C forces)."""
+    """SIGINT/SIGTERM set a flag the runner checks between batches; a second Ctrl-C raises
+    KeyboardInterrupt at once (inside a rollout, too), which the session reports as an
+    interruption: the last checkpoint stands."""
 
     def __init__(self):
         self.reason: str | None = None
@@ -51,6 +51,8 @@ class StopSignals:
         if self.reason is not None and signum == signal.SIGINT:
             raise KeyboardInterrupt
         self.reason = signal.Signals(signum).name
+        print(f"{self.reason}: stopping after the rollouts in progress, then checkpointing "
+              "(Ctrl-C again stops at once; the last checkpoint stands)", file=sys.stderr, flush=True)
 
     def __exit__(self, *exc):
         for sig, old in self._old.items():
@@ -69,14 +71,16 @@ class _Active:
 
 class Runner:
     def __init__(self, plan: Plan, rundir: RunDir, executor, recorder: RunRecorder,
-                 replay: tuple[dict, dict] = ({}, {}), progress=None, stop: StopSignals | None = None):
+                 replay: tuple[dict, dict] = ({}, {}), progress=None, stop: StopSignals | None = None, log=None):
         self.plan, self.rundir, self.executor, self.recorder = plan, rundir, executor, recorder
         self.replay_rollouts, self.replay_tests = replay
         self.progress = progress
         self.stop = stop or StopSignals()
+        self.log = log  # the run's console log: a failing task's traceback is kept there
         self.frame = TaskFrame(plan)
         self.replayed = 0
         self.evaluated = 0  # rollouts sent to the executor in this session (for the ETA)
+        self.tracebacks = 0  # failing rollouts whose traceback went to the console log
 
     # -- the loop ----------------------------------------------------------------------------
     def run(self) -> None:
@@ -149,7 +153,9 @@ class Runner:
                                            "mean_cost": run.curve[-1][1], "failed": run.curve[-1][2],
                                            "costs": [o.cost for o in outcomes]})
             else:
-                self._record(run, batch, run.tell(batch, outcomes), outcomes)
+                records = run.tell(batch, outcomes)
+                self._record(run, batch, records, outcomes)
+                run.check_failures(records)
                 a.recent.extend(o.cost for o in outcomes)
                 every = run.settings.checkpointEvery
                 if run.rollouts // every > a.last_checkpoint // every:
@@ -178,7 +184,8 @@ class Runner:
                 seen = self.replay_rollouts.get((step_id, index))
                 if seen is not None and seen["state"] == self._named(self.plan.states, batch.states[j]) \
                         and seen["parameters"] == self._named(self.plan.parameters, absolute[j]):
-                    futures[j] = _done(Outcome(seen["cost"], seen["error"], seen["wall_s"], seen.get("info")))
+                    futures[j] = _done(Outcome(seen["cost"], seen["error"], seen["wall_s"], seen.get("info"),
+                                               seen.get("traceback")))
                     self.replayed += 1
         todo = [j for j, f in enumerate(futures) if f is None]
         self.evaluated += len(todo)
@@ -204,7 +211,12 @@ class Runner:
                 "residuals": {n: [float(v) for v in r[j]] for n, r in zip(names, batch.residuals)},
                 "cost": record["cost"], "status": record["status"], "units": record["units"],
                 "error": record["error"], "wall_s": outcome.wall_s,
-                **({"info": outcome.info} if outcome.info is not None else {})})
+                **({"info": outcome.info} if outcome.info is not None else {}),
+                **({"traceback": outcome.traceback} if outcome.traceback else {})})
+            if outcome.traceback and self.log is not None and self.tracebacks < MAX_LOGGED_TRACEBACKS:
+                self.tracebacks += 1
+                self.log.keep(f"step {run.step.id} rollout {record['index']} failed: {outcome.error}\n"
+                              f"{outcome.traceback.rstrip()}")
 
     # -- checkpoints, results, interruption ----------------------------------------------------
     def _checkpoint(self, a: _Active) -> None:

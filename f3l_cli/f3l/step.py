@@ -209,11 +209,15 @@ class StepRun:
                 record["status"] = "rejected" if rejected else "accepted"
             records.append(record)
             self.rollouts += 1
+        return records
+
+    def check_failures(self, records: list[dict]) -> None:
+        """Stop the step once more rollouts failed than ``maxFailedRollouts`` allows; called
+        after a batch's records are kept, so the rollouts that tipped it are recorded too."""
         if self.failed > self.settings.maxFailedRollouts:
             last = next((r["error"] for r in reversed(records) if r["error"]), "")
             raise TaskError(f"step {self.step.id}: {self.failed} rollouts failed (more than "
                             f"maxFailedRollouts={self.settings.maxFailedRollouts}); last: {last}")
-        return records
 
     def tell_test(self, outcomes: list[Outcome]) -> None:
         costs = [o.cost for o in outcomes if o.cost is not None]

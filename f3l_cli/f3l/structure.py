@@ -151,9 +151,9 @@ class _Problems:
 
     def add(self, path: tuple, message: str) -> None:
         where = None
-        for k in self.overrides:
+        for k in self.overrides:  # a problem inside what the command line set is the command line's
             if tuple(path[: len(k)]) == k:
-                where = f"--set {self.overrides[k]}"
+                where = self.overrides[k]
         place = where or self.source.where(path)
         item = f"{place}: {key_path(path) or '(top level)'}: {message}"
         if item not in self.items:  # a bad default is met once per step
@@ -170,7 +170,15 @@ def _pydantic_message(err: dict) -> str:
         return "unknown key (check its spelling)"
     if err["type"] == "missing":
         return "required key is missing"
-    return err["msg"]
+    return err["msg"] + _boolean_note(err.get("input"))
+
+
+def _boolean_note(value: Any) -> str:
+    """What to say when a number was expected and YAML gave a boolean (``no``, ``off``, ``yes``)."""
+    if isinstance(value, bool):
+        return (f", got {str(value).lower()}: YAML reads yes/no/on/off/true/false as booleans; "
+                "write a number")
+    return ""
 
 
 def _loc_path(loc: tuple) -> tuple:
@@ -179,7 +187,10 @@ def _loc_path(loc: tuple) -> tuple:
 
 
 def apply_overrides(data: dict, assignments: list[str]) -> dict[tuple, str]:
-    """``--set a.b.c=value`` edits the parsed document in place; values parse as YAML."""
+    """``--set a.b.c=value`` edits the parsed document in place; values parse as YAML. Returns
+    each key path set (or created) with the option that did it, so that problems found there
+    are reported against the command line. A step is added only whole (``--set
+    'steps.9={learn: [p], after: [8]}'``); a path through a step the file lacks is refused."""
     placed: dict[tuple, str] = {}
     for text in assignments:
         key, sep, raw = text.partition("=")
@@ -194,15 +205,21 @@ def apply_overrides(data: dict, assignments: list[str]) -> dict[tuple, str]:
                 if candidate in data["steps"]:
                     parts = ["steps", candidate, *parts[j:]]
                     break
+            else:
+                raise StructureError(f"--set {text}: the structure has no step {parts[1]!r} (steps: "
+                                     f"{', '.join(data['steps'])}); to add one, set it whole: "
+                                     f"--set 'steps.ID={{learn: [...], after: [...]}}'")
         node = data
-        for part in parts[:-1]:
+        for i, part in enumerate(parts[:-1]):
             if not isinstance(node, dict):
                 raise StructureError(f"--set {text!r}: {part!r} is not inside a mapping")
+            if part not in node:
+                placed.setdefault(tuple(parts[: i + 1]), f"--set {text}")
             node = node.setdefault(part, {})
         if not isinstance(node, dict):
             raise StructureError(f"--set {text!r}: cannot set a key inside a non-mapping")
         node[parts[-1]] = value
-        placed[tuple(parts)] = text
+        placed[tuple(parts)] = f"--set {text}"
     return placed
 
 
@@ -223,6 +240,7 @@ def compile_source(source: Source, overrides: list[str] = (), seed: int | None =
     placed = apply_overrides(data, list(overrides))
     if seed is not None:
         data["seed"] = seed
+        placed[("seed",)] = f"--seed {seed}"
     problems = _Problems(source, placed)
     try:
         spec = StructureSpec.model_validate(data)
@@ -330,12 +348,9 @@ class _Compiler:
                 continue
             low, high = self.space[self.states.index(name)]
             try:
-                lo, hi, n = (float(v) for v in str(text).split(":"))
-            except ValueError:
-                self.p.add(path, f"expected 'LO:HI:N', got {text!r}")
-                continue
-            if not (low <= lo <= hi <= high and n >= 1 and n == int(n)):
-                self.p.add(path, f"need LO <= HI inside the task's range [{low}, {high}] and a whole N >= 1, got {text!r}")
+                grid_axis(str(text), low, high)
+            except ValueError as exc:
+                self.p.add(path, f"{text!r}: {exc}")
                 continue
             specs.append(f"{name}={text}")
         self.p.raise_if_any()
@@ -731,6 +746,31 @@ class _Cycle(Exception):
     pass
 
 
+MAX_GRID_CELLS = 40_000  # cells (times repeats) of one evaluation: 201 x 201, or hours of robot time
+
+
+def grid_axis(text: str, low: float, high: float) -> tuple[float, float, int]:
+    """An evaluation axis ``LO:HI:N`` inside the task's range [low, high]; a ValueError says
+    what is wrong with it."""
+    parts = text.split(":")
+    if len(parts) != 3:
+        raise ValueError("expected LO:HI:N")
+    try:
+        lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
+    except ValueError:
+        raise ValueError("LO and HI must be numbers and N a whole number") from None
+    if not (math.isfinite(lo) and math.isfinite(hi) and low <= lo <= hi <= high):
+        raise ValueError(f"need LO <= HI inside the task's range [{low}, {high}]")
+    if n < 1:
+        raise ValueError("N must be at least 1")
+    if n == 1 and lo != hi:
+        raise ValueError(f"N=1 is a single point, but LO and HI differ; pin the state with {lo:g}:{lo:g}:1 "
+                         "or give N >= 2")
+    if n > MAX_GRID_CELLS:
+        raise ValueError(f"N={n} is more points than one evaluation runs (at most {MAX_GRID_CELLS} cells)")
+    return lo, hi, n
+
+
 _ALIASES = {f.alias or n: f for n, f in UnitSettings.model_fields.items()}
 
 
@@ -742,7 +782,7 @@ def _type_problem(key: str, value: Any) -> str | None:
     ann = field.annotation
     if isinstance(value, bool) or isinstance(value, str):
         wanted = {int: "an integer", float: "a number"}.get(ann)
-        return f"must be {wanted}, got {value!r}" if wanted else None
+        return (f"must be {wanted}" + (_boolean_note(value) or f", got {value!r}")) if wanted else None
     if ann is int and not isinstance(value, int):
         return f"must be an integer, got {value!r}"
     return None

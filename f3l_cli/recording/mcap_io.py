@@ -135,22 +135,28 @@ class McapLog:
     # -- resuming --------------------------------------------------------------------------
     @classmethod
     def rebuild(cls, path: str | os.PathLike, keep: Callable[[str, int, dict], bool] | None = None,
+                schemas: dict[str, tuple[str, dict]] | None = None, into: str | os.PathLike | None = None,
                 **options) -> "McapLog":
         """Reopen a (possibly truncated) recording for writing.
 
-        Every complete record is copied into a new file that replaces ``path`` atomically;
-        messages for which ``keep(topic, log_time_ns, message)`` is false are dropped (a resumed
-        run drops the rollouts it will redo). Returns the open log, ready to append.
+        Every complete record is copied into a new file that replaces ``path`` (or is written
+        as ``into``) atomically; messages for which ``keep(topic, log_time_ns, message)`` is
+        false are dropped (a resumed run drops the rollouts it will redo). ``schemas`` (topic ->
+        (name, schema)) registers today's channels first, so messages an older version wrote
+        continue on them. Returns the open log, ready to append.
         """
         path = Path(path)
-        tmp = path.with_name(path.name + ".rebuild")
+        target = Path(into) if into is not None else path
+        tmp = target.with_name(target.name + ".rebuild")
         scan = _scan(path) if path.exists() else iter(())
         log = cls(tmp, **options)
+        for topic, (name, schema) in (schemas or {}).items():
+            log.channel(topic, name, schema)
         channels: dict[int, Channel] = {}
-        schemas: dict[int, Schema] = {}
+        found: dict[int, Schema] = {}
         for record in scan:
             if isinstance(record, Schema):
-                schemas[record.id] = record
+                found[record.id] = record
             elif isinstance(record, Channel):
                 channels[record.id] = record
             elif isinstance(record, Message) and record.channel_id in channels:
@@ -159,7 +165,7 @@ class McapLog:
                 if keep is not None and not keep(channel.topic, record.log_time, message):
                     continue
                 if channel.topic not in log._channels:
-                    schema = schemas.get(channel.schema_id)
+                    schema = found.get(channel.schema_id)
                     log.channel(channel.topic, schema.name if schema else "",
                                 json.loads(schema.data) if schema else {})
                 log._add_message(log._channels[channel.topic][0], channel.topic, record.log_time,
@@ -169,8 +175,8 @@ class McapLog:
             elif isinstance(record, Attachment):
                 log.attachment(record.name, record.media_type, record.data, record.log_time)
         log.flush(fsync=True)
-        os.replace(tmp, path)
-        log.path = path
+        os.replace(tmp, target)
+        log.path = target
         return log
 
 
@@ -280,7 +286,8 @@ def scan_report(path: str | os.PathLike) -> ScanReport:
     return report
 
 
-def salvage(path: str | os.PathLike) -> ScanReport:
-    """Rewrite a truncated recording in place as a complete, indexed file; returns its counts."""
-    McapLog.rebuild(path).close()
-    return scan_report(path)
+def salvage(path: str | os.PathLike, into: str | os.PathLike | None = None) -> ScanReport:
+    """Rewrite a truncated recording as a complete, indexed file, in place or as ``into``;
+    returns the new file's counts."""
+    McapLog.rebuild(path, into=into).close()
+    return scan_report(into if into is not None else path)

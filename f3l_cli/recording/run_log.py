@@ -29,7 +29,8 @@ SCHEMAS = {
             "residuals": {"type": "object", "additionalProperties": {"type": "array", "items": {"type": "number"}}},
             "cost": _NUM, "status": {"enum": ["accepted", "rejected", "failed"]},
             "units": {"type": "object"}, "error": {"type": ["string", "null"]}, "wall_s": {"type": "number"},
-            "info": {"type": "object", "description": "the task's summary beyond the cost (e.g. fell)"}}}),
+            "info": {"type": "object", "description": "the task's summary beyond the cost (e.g. fell)"},
+            "traceback": {"type": "string", "description": "where the task raised, for a failed rollout"}}}),
     TEST: ("f3l.TestPoint", {
         "type": "object", "title": "The mix's deterministic mean cost on the step's test grid",
         "properties": {"time": {"type": "object"}, "step": {"type": "string"},
@@ -65,7 +66,7 @@ class RunRecorder:
 
     @classmethod
     def reopen(cls, path: Path, keep) -> "RunRecorder":
-        return cls(McapLog.rebuild(path, keep=keep))
+        return cls(McapLog.rebuild(path, keep=keep, schemas=SCHEMAS))
 
     def write(self, topic: str, message: dict) -> None:
         now = time.time_ns()
@@ -98,3 +99,14 @@ def recorded(path: Path) -> tuple[dict, dict]:
         else:
             tests[(m["step"], m["rollouts"])] = m
     return rollouts, tests
+
+
+def missing_rollouts(rollouts: dict, told: dict[str, int]) -> dict[str, int]:
+    """Per step, how many of the rollouts the run directory says its units were told (indices
+    below ``told[step]``) the recording lacks; ``rollouts`` is keyed by (step, index) as
+    :func:`recorded` gives them. Steps that lack none are left out."""
+    held: dict[str, int] = {}
+    for sid, index in rollouts:
+        if index < told.get(sid, 0):
+            held[sid] = held.get(sid, 0) + 1
+    return {sid: n - held.get(sid, 0) for sid, n in told.items() if n > held.get(sid, 0)}

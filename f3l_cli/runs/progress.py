@@ -1,20 +1,39 @@
 """Live progress on stderr (rich): per step, samples, rollouts, rollouts/s, ETA, recent mean cost,
 rejected and failed rollouts, and a line for the whole run: the rollouts still to come and when
-they will be done at the rate measured in this session. Off the terminal, one line per finished
-step and the run's line every minute instead."""
+they will be done at the rate measured in this session. Off the terminal (``2>log``), and in the
+run's console log either way, a line per running step and one for the run every
+``F3L_PROGRESS_EVERY`` seconds (default 60), and a line per finished step. ``f3l evaluate``
+shows its episodes the same way (:class:`EpisodeProgress`).
+
+The bar keeps its numbers whole at 80 columns: below 110 it uses short labels and a short bar,
+and only the step's name is cut short when even that is too wide.
+"""
 
 from __future__ import annotations
 
 import math
-import sys
+import os
 import time
 
 import numpy as np
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+from rich.table import Column
+from rich.text import Text
+
+from f3l_cli.runs.console import ConsoleLog
+
+DEFAULT_EVERY_S = 60.0
+WIDE = 110  # columns from which the bar uses its long labels
 
 
-REPORT_EVERY_S = 60.0  # off the terminal: the run's line this often
+def report_every() -> float:
+    """Seconds between progress lines off the terminal: ``F3L_PROGRESS_EVERY`` (default 60)."""
+    try:
+        value = float(os.environ.get("F3L_PROGRESS_EVERY", DEFAULT_EVERY_S))
+    except ValueError:
+        return DEFAULT_EVERY_S
+    return value if math.isfinite(value) and value > 0 else DEFAULT_EVERY_S
 
 
 def rollouts_left(plan, completed: set, runs: dict) -> float:
@@ -40,23 +59,50 @@ def rollouts_left(plan, completed: set, runs: dict) -> float:
     return left
 
 
+class _Bars(Progress):
+    """rich's progress table with one line of text under it (the run's line)."""
+
+    footer = ""
+
+    def get_renderables(self):
+        yield self.make_tasks_table(self.tasks)
+        if self.footer:
+            yield Text(self.footer, no_wrap=True, overflow="ellipsis")
+
+
+def _columns(width: int) -> list:
+    fixed = Column(no_wrap=True)
+    name = Column(no_wrap=True, overflow="ellipsis", min_width=6)
+    if width >= WIDE:
+        return [TextColumn("[bold]step {task.fields[step]}[/] {task.fields[learn]}", table_column=name),
+                BarColumn(bar_width=24),
+                TextColumn("{task.completed}/{task.total} samples", table_column=fixed),
+                TextColumn("{task.fields[rollouts]} rollouts {task.fields[rate]:.1f}/s", table_column=fixed),
+                TimeRemainingColumn(table_column=fixed),
+                TextColumn("cost {task.fields[cost]} rejected {task.fields[rejected]} failed "
+                           "{task.fields[failed]}", table_column=fixed)]
+    return [TextColumn("[bold]{task.fields[step]}[/] {task.fields[learn]}", table_column=name),
+            BarColumn(bar_width=8),
+            TextColumn("{task.completed}/{task.total}", table_column=fixed),
+            TextColumn("{task.fields[rollouts]}r {task.fields[rate]:.1f}/s", table_column=fixed),
+            TimeRemainingColumn(compact=True, table_column=fixed),
+            TextColumn("c {task.fields[cost]} rej {task.fields[rejected]} fail {task.fields[failed]}",
+                       table_column=fixed)]
+
+
 class StepProgress:
-    def __init__(self, enabled: bool | None = None):
-        self.console = Console(stderr=True)
+    def __init__(self, enabled: bool | None = None, *, log: ConsoleLog | None = None,
+                 console: Console | None = None):
+        self.console = console or Console(stderr=True)
         live = self.console.is_terminal if enabled is None else enabled
-        self._bar = Progress(
-            TextColumn("[bold]step {task.fields[step]}[/] {task.fields[learn]}"), BarColumn(),
-            TextColumn("{task.completed}/{task.total} samples"),
-            TextColumn("{task.fields[rollouts]} rollouts {task.fields[rate]:.0f}/s"),
-            TimeRemainingColumn(),
-            TextColumn("cost {task.fields[cost]} rejected {task.fields[rejected]} failed {task.fields[failed]}"),
-            console=self.console, disable=not live)
+        self.log = log or ConsoleLog(None)
+        self._bar = _Bars(*_columns(self.console.width), console=self.console, disable=not live)
         self.live = live
         self._tasks: dict[str, int] = {}
         self._t0: dict[str, tuple[float, int]] = {}
         self._started = time.perf_counter()
         self._last_report = self._started
-        self._run_task: int | None = None
+        self._every = report_every()
 
     def __enter__(self):
         self._bar.start()
@@ -84,20 +130,24 @@ class StepProgress:
 
     def overall(self, evaluated: int, left: float) -> str:
         """The run's line: `evaluated` rollouts run in this session (replayed ones not counted),
-        `left` still to come; printed every minute off the terminal. Returns the line."""
+        `left` still to come. Every ``F3L_PROGRESS_EVERY`` seconds it goes, with a line per
+        running step, to the console log (and to stderr off the terminal). Returns the line."""
         elapsed = time.perf_counter() - self._started
         rate = evaluated / elapsed if elapsed > 0 else 0.0
         eta = _duration(left / rate) if rate > 0 else "unknown"
         line = f"run: {evaluated} rollouts in {_duration(elapsed)} ({rate:.2f}/s); ~{left:.0f} to go, ETA {eta}"
-        if self.live:
-            if self._run_task is None:
-                self._run_task = self._bar.add_task("", total=None, step="run", learn=line, rollouts=evaluated,
-                                                    rate=rate, cost="-", rejected="-", failed="-")
-            self._bar.update(self._run_task, learn=line, rollouts=evaluated, rate=rate)
-        elif time.perf_counter() - self._last_report >= REPORT_EVERY_S:
+        self._bar.footer = line
+        if time.perf_counter() - self._last_report >= self._every:
             self._last_report = time.perf_counter()
-            print(line, file=sys.stderr, flush=True)
+            for text in [self._step_line(t) for t in self._bar.tasks if not t.finished] + [line]:
+                self.log.keep(text) if self.live else self.log.say(text)
         return line
+
+    @staticmethod
+    def _step_line(task) -> str:
+        f = task.fields
+        return (f"step {f['step']} {f['learn']}: {task.completed:.0f}/{task.total:.0f} samples, {f['rollouts']} "
+                f"rollouts ({f['rate']:.2f}/s), cost {f['cost']}, rejected {f['rejected']}, failed {f['failed']}")
 
     def finish(self, run) -> None:
         sid = run.step.id
@@ -109,8 +159,46 @@ class StepProgress:
                 f"in {elapsed:.1f}s{curve}")
         if self.live:
             self._bar.console.print(line)
+            self.log.keep(line)
         else:
-            print(line, file=sys.stderr, flush=True)
+            self.log.say(line)
+
+
+class EpisodeProgress:
+    """``f3l evaluate``'s episodes: a bar on the terminal, a line every ``F3L_PROGRESS_EVERY``
+    seconds off it."""
+
+    def __init__(self, total: int, label: str, enabled: bool | None = None, console: Console | None = None):
+        self.console = console or Console(stderr=True)
+        self.live = self.console.is_terminal if enabled is None else enabled
+        self.total, self.label, self.done = total, label, 0
+        self._bar = Progress(TextColumn("{task.description}"), BarColumn(bar_width=20),
+                             TextColumn("{task.completed}/{task.total} episodes"), TimeRemainingColumn(),
+                             console=self.console, disable=not self.live)
+        self._task = self._bar.add_task(label, total=total)
+        self._started = self._last = time.perf_counter()
+        self._every = report_every()
+
+    def __enter__(self):
+        self._bar.start()
+        return self
+
+    def __exit__(self, *exc):
+        self._bar.stop()
+
+    def advance(self, n: int = 1) -> None:
+        self.done += n
+        self._bar.update(self._task, completed=self.done)
+        now = time.perf_counter()
+        if not self.live and now - self._last >= self._every:
+            self._last = now
+            print(self.line(), file=self.console.file, flush=True)
+
+    def line(self) -> str:
+        elapsed = time.perf_counter() - self._started
+        rate = self.done / elapsed if elapsed > 0 else 0.0
+        eta = _duration((self.total - self.done) / rate) if rate > 0 else "unknown"
+        return f"{self.label}: {self.done}/{self.total} episodes in {_duration(elapsed)}, ETA {eta}"
 
 
 def _duration(seconds: float) -> str:

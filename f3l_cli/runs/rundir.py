@@ -11,7 +11,8 @@ Layout::
       steps/ID/checkpoint.npz        the step's units and counters (latest; atomic)
       steps/ID/result/step.json      written last: the step is COMPLETED when result/ exists
       steps/ID/result/NAME.npz       the primitives the step produced
-      reports/            what ``f3l evaluate`` writes
+      reports/            what ``f3l evaluate`` writes (a new folder per evaluation)
+      console.log         what every session said on stderr, timestamped (f3l_cli.runs.console)
       lock                held (flock) while a process works in the directory
 
 Every file is written to a temporary name and renamed, so a kill at any moment leaves either
@@ -20,6 +21,7 @@ the old or the new version. Nothing is pickled.
 
 from __future__ import annotations
 
+import contextlib
 import datetime as _dt
 import fcntl
 import json
@@ -45,14 +47,26 @@ def utc_now() -> str:
     return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
 
 
-def write_json(path: Path, data: dict) -> None:
+@contextlib.contextmanager
+def replacing(path: Path):
+    """A temporary name beside ``path`` to write to: fsynced and renamed over ``path`` when the
+    block succeeds, removed when it fails (a full disk), so ``path`` is always the old file or
+    the whole new one, never a torn one."""
+    path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w", encoding="utf-8") as f:
-        json.dump(data, f, indent=2, sort_keys=False, default=str)
-        f.write("\n")
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    try:
+        yield tmp
+        with open(tmp, "rb+") as f:
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def write_json(path: Path, data: dict) -> None:
+    with replacing(path) as tmp:
+        tmp.write_text(json.dumps(data, indent=2, sort_keys=False, default=str) + "\n", encoding="utf-8")
 
 
 def read_json(path: Path) -> dict:
@@ -128,7 +142,7 @@ class RunDir:
                 raise RunDirError(f"{path} already holds a run; continue it with `f3l resume {path}` "
                                   "or choose another --run-dir")
             # a run killed before it wrote run.json leaves only these behind: reuse them
-            leftovers = {"lock", "steps", "structure.yaml", "resolved.json"}
+            leftovers = {"lock", "steps", "structure.yaml", "resolved.json", "console.log"}
             if path.exists() and any(p.name not in leftovers or (p.is_dir() and any(p.iterdir()))
                                      for p in path.iterdir()):
                 raise RunDirError(f"{path} is not empty; choose a new or empty --run-dir")
@@ -224,7 +238,9 @@ class RunDir:
         return sorted(p.name for p in steps.iterdir() if (p / "result" / "step.json").exists()) if steps.exists() else []
 
     def write_result(self, step_id: str, primitives: dict[str, Primitive], summary: dict) -> None:
-        """Write a step's primitives, then rename the folder into place: completion is atomic."""
+        """Write a step's primitives, then rename the folder into place: completion is atomic.
+        A ``result/`` without its ``step.json`` (which is written last, so only a hand can take
+        it away) is not a result: it is replaced."""
         final = self.result_dir(step_id)
         tmp = self.step_dir(step_id) / "result.tmp"
         if tmp.exists():
@@ -234,14 +250,25 @@ class RunDir:
             prim.save(tmp / f"{name}.npz")
         summary = {**summary, "primitives": {n: p.fingerprint() for n, p in primitives.items()}}
         write_json(tmp / "step.json", summary)
-        os.replace(tmp, final)
+        if final.exists():
+            stale = self.step_dir(step_id) / "result.stale"
+            shutil.rmtree(stale, ignore_errors=True)
+            os.replace(final, stale)
+            os.replace(tmp, final)
+            shutil.rmtree(stale)
+        else:
+            os.replace(tmp, final)
         _fsync_dir(final.parent)
 
     def step_summary(self, step_id: str) -> dict:
         return read_json(self.result_dir(step_id) / "step.json")
 
     def primitive(self, step_id: str, name: str) -> Primitive:
-        return Primitive.load(self.result_dir(step_id) / f"{name}.npz")
+        try:
+            return Primitive.load(self.result_dir(step_id) / f"{name}.npz")
+        except RunDirError as exc:
+            raise RunDirError(f"{exc}; delete {self.result_dir(step_id)} and `f3l resume {self.path}` "
+                              f"redoes step {step_id} (its recorded rollouts are replayed, not re-run)") from None
 
     def save_checkpoint(self, step_id: str, arrays: dict, meta: dict) -> None:
         self.step_dir(step_id).mkdir(parents=True, exist_ok=True)
@@ -249,7 +276,29 @@ class RunDir:
 
     def load_checkpoint(self, step_id: str) -> tuple[dict, dict] | None:
         path = self.checkpoint_path(step_id)
-        return read_npz(path) if path.exists() else None
+        if not path.exists():
+            return None
+        try:
+            return read_npz(path)
+        except RunDirError as exc:
+            raise RunDirError(f"{exc}; delete it and `f3l resume {self.path}` starts step {step_id} again, "
+                              "replaying the rollouts the recording holds instead of re-running them") from None
+
+    def rollout_counts(self, learn_steps) -> dict[str, int]:
+        """Rollouts each learning step has told its units so far, by the run directory: a
+        completed step's result, else its checkpoint (steps with neither, or a damaged one,
+        are left out). What the recording should hold."""
+        completed = set(self.completed_steps())
+        out = {}
+        for sid in learn_steps:
+            try:
+                if sid in completed:
+                    out[sid] = int(self.step_summary(sid)["rollouts"])
+                elif (ck := self.load_checkpoint(sid)) is not None:
+                    out[sid] = int(ck[1]["rollouts"])
+            except (RunDirError, KeyError, TypeError, ValueError):
+                continue
+        return out
 
 
 def _fsync_dir(path: Path) -> None:

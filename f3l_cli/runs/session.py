@@ -1,18 +1,23 @@
 """Starting and resuming runs: the glue between a plan, its run directory, the recording, the
-executor and the signals. ``f3l run`` and ``f3l resume`` are thin wrappers around these."""
+executor and the signals. ``f3l run`` and ``f3l resume`` are thin wrappers around these.
+
+What a session says on stderr is kept in the run's ``console.log`` too
+(:mod:`f3l_cli.runs.console`), how it ended included."""
 
 from __future__ import annotations
 
 import json
-import sys
+import shlex
 from pathlib import Path
 
-from f3l_cli.errors import F3lError, RunDirError, TaskError
+from f3l_cli.errors import F3lError, Interrupted, RunDirError, TaskError
 from f3l_cli.execution.executor import TaskRef, make_executor
-from f3l_cli.f3l.runner import Interrupted, Runner, StopSignals, fingerprints, keep_for_resume
+from f3l_cli.f3l.runner import Runner, StopSignals, fingerprints, keep_for_resume
 from f3l_cli.f3l.structure import Plan, compile_file, compile_source
-from f3l_cli.f3l.yaml_source import load_text
-from f3l_cli.recording.run_log import RunRecorder, recorded
+from f3l_cli.f3l.yaml_source import key_path, load_text
+from f3l_cli.recording.run_log import RunRecorder, missing_rollouts, recorded
+from f3l_cli.runs.console import NAME as CONSOLE_LOG
+from f3l_cli.runs.console import ConsoleLog
 from f3l_cli.runs.progress import StepProgress
 from f3l_cli.runs.rundir import RunDir, read_json, utc_now
 
@@ -24,17 +29,20 @@ def start(structure: Path, *, out: Path | None, run_dir: Path | None, seed: int 
     check_before_running(plan)
     workers = workers if workers is not None or executor == "ray" else 1
     rd = RunDir.create(plan.name, out=out, run_dir=run_dir)
+    log = ConsoleLog(rd.path / CONSOLE_LOG)
     try:
         rd.start(Path(structure).read_text(encoding="utf-8"), str(structure), plan.resolved(), plan.seed,
                  list(overrides), plan.search_path, argv, workers)
-        print(f"run directory: {rd.path}", file=sys.stderr, flush=True)
+        log.keep(f"$ {shlex.join(argv)}")
+        log.say(f"run directory: {rd.path}")
         recorder = RunRecorder.create(rd.recording)
         recorder.log.metadata("run", {"structure": str(structure), "seed": str(plan.seed),
                                       "resolved": json.dumps(plan.resolved())})
     except BaseException:
         rd.unlock()  # _execute owns the lock from here on; before it, release it ourselves
+        log.close()
         raise
-    _execute(plan, rd, (executor, workers, address), recorder, ({}, {}), progress)
+    _execute(plan, rd, (executor, workers, address), recorder, ({}, {}), progress, log)
     return rd
 
 
@@ -53,62 +61,104 @@ def load_plan(rd: RunDir) -> Plan:
     plan = compile_source(load_text(text, info["structure"]), info.get("overrides", []), info["seed"],
                           search_path=tuple(info.get("search_path") or ()))
     stored = read_json(rd.path / "resolved.json")
-    if json.loads(json.dumps(plan.resolved(), default=str)) != json.loads(json.dumps(stored, default=str)):
-        raise RunDirError(f"{rd.path}: this f3l compiles the stored structure differently from the one "
-                          "that started the run (package or task changed); refusing to mix the two")
+    if stored.get("seed") != info["seed"]:
+        raise RunDirError(f"{rd.path}/run.json: seed {info['seed']}, but the run was resolved with seed "
+                          f"{stored.get('seed')} (resolved.json): run.json was edited; put its seed back")
+    now = json.loads(json.dumps(plan.resolved(), default=str))
+    differ = _differences(now, json.loads(json.dumps(stored, default=str)))
+    if differ:
+        raise RunDirError(f"{rd.path}: structure.yaml with run.json's overrides no longer compiles to the "
+                          f"stored resolved.json (it differs at {', '.join(differ[:4])}"
+                          f"{', ...' if len(differ) > 4 else ''}); if structure.yaml or run.json was edited, "
+                          "undo the edit; otherwise this f3l or the task changed since the run started, "
+                          "and the two are not mixed")
     return plan
+
+
+def _differences(a, b, path: tuple = ()) -> list[str]:
+    """Key paths at which two JSON documents differ."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        out = []
+        for k in dict.fromkeys([*a, *b]):
+            out += [key_path(path + (k,))] if k not in a or k not in b else _differences(a[k], b[k], path + (k,))
+        return out
+    return [] if a == b else [key_path(path) or "(top level)"]
 
 
 def resume(path: Path, *, workers: int | None, argv: list[str], progress: bool | None = None,
            executor: str = "local", address: str | None = None) -> RunDir:
     workers = workers if workers is not None or executor == "ray" else 1
     rd = RunDir.open(path)
+    log = ConsoleLog(rd.path / CONSOLE_LOG)
     try:
         info = rd.info()
-        if info["status"] == "COMPLETED":
-            print(f"{rd.path}: already complete; nothing to resume", file=sys.stderr)
-            rd.unlock()
-            return rd
         plan = load_plan(rd)
+        completed = rd.completed_steps()
+        if info["status"] == "COMPLETED" and set(completed) >= {s.id for s in plan.steps}:
+            log.say(f"{rd.path}: already complete; nothing to resume")
+            rd.unlock()
+            log.close()
+            return rd
         check_before_running(plan)
         replay = recorded(rd.recording)
+        told = rd.rollout_counts([s.id for s in plan.steps if s.kind == "learn"])
+        lost = missing_rollouts(replay[0], told)
         recorder = RunRecorder.reopen(rd.recording, keep_for_resume(rd))
         sessions = info.get("sessions", []) + [{"argv": argv, "started": utc_now(), "workers": workers,
                                                 "executor": executor, "resumed_from": info["status"]}]
-        rd.update_info(status="RUNNING", sessions=sessions, error=None)
+        changes = {"status": "RUNNING", "sessions": sessions, "error": None}
+        if lost:
+            gone = info.get("recording_lost") or {}
+            changes["recording_lost"] = {sid: max(n, gone.get(sid, 0)) for sid, n in {**gone, **lost}.items()}
+        rd.update_info(**changes)
     except BaseException:
         rd.unlock()  # _execute owns the lock from here on; before it, release it ourselves
+        log.close()
         raise
-    print(f"resuming {rd.path} (was {info['status']}; completed steps: "
-          f"{', '.join(rd.completed_steps()) or 'none'})", file=sys.stderr, flush=True)
-    _execute(plan, rd, (executor, workers, address), recorder, replay, progress)
+    log.keep(f"$ {shlex.join(argv)}")
+    log.say(f"resuming {rd.path} (was {info['status']}; completed steps: {', '.join(completed) or 'none'})")
+    if lost:
+        log.say(f"warning: {rd.recording.name} lacks {sum(lost.values())} of the {sum(told.values())} rollouts "
+                f"the checkpoints and results account for ({', '.join(f'step {k}: {v}' for k, v in lost.items())}); "
+                "the learning goes on unharmed from the run directory, but those rollouts' records are lost "
+                "(`f3l inspect` will say so)")
+    _execute(plan, rd, (executor, workers, address), recorder, replay, progress, log)
     return rd
 
 
 def _execute(plan: Plan, rd: RunDir, where: tuple[str, int | None, str | None], recorder: RunRecorder, replay,
-             progress) -> None:
+             progress, log: ConsoleLog) -> None:
     """Run the plan's remaining steps; ``where`` is (executor kind, workers, Ray address)."""
     kind, workers, address = where
     stoppable = any(s.settings.rolloutTimeout for s in plan.steps if s.kind == "learn")
-    executor = None
+    executor = runner = None
     status, error = "FAILED", None
     try:
-        with StopSignals() as stop, StepProgress(progress) as bar:
+        with StopSignals() as stop, StepProgress(progress, log=log) as bar:
             executor = make_executor(TaskRef(plan.performer, plan.task_options, plan.search_path), workers, kind,
                                      address=address, stoppable=stoppable)
-            runner = Runner(plan, rd, executor, recorder, replay, bar, stop)
+            runner = Runner(plan, rd, executor, recorder, replay, bar, stop, log)
             runner.run()
         status = "COMPLETED"
         if runner.replayed:
-            print(f"replayed {runner.replayed} recorded rollouts", file=sys.stderr)
+            log.say(f"replayed {runner.replayed} recorded rollouts")
     except Interrupted as exc:
         status, error = "INTERRUPTED", str(exc)
         exc.args = (f"{exc}; continue with: f3l resume {rd.path}",)
         raise
+    except KeyboardInterrupt:  # a second Ctrl-C: stopped where it was, without a checkpoint
+        status = "INTERRUPTED"
+        error = "stopped at once by a second Ctrl-C; the last checkpoint stands"
+        raise Interrupted(f"{error}; continue with: f3l resume {rd.path}") from None
     except OSError as exc:  # a full disk, a vanished directory: say so, keep what is written
         error = f"{exc.strerror or exc} ({exc.filename or rd.path})"
         raise RunDirError(f"cannot write the run directory: {error}; fix it, then "
                           f"`f3l resume {rd.path}` continues from the last checkpoint") from None
+    except TaskError as exc:
+        if runner is not None and runner.tracebacks:
+            exc.args = (f"{exc} (the task's traceback is in {log.path})",)
+        error = str(exc)
+        raise
     except BaseException as exc:
         error = f"{type(exc).__name__}: {exc}"
         raise
@@ -122,6 +172,10 @@ def _execute(plan: Plan, rd: RunDir, where: tuple[str, int | None, str | None], 
             pass  # the disk is what failed; the run stays resumable from what is there
         finally:
             rd.unlock()
+            log.keep(f"{status}" + (f": {error}" if error else ""))
+            if status != "COMPLETED":
+                log.close()
     prints = fingerprints(plan, rd)
-    print(f"completed {len(plan.steps)} steps; final policy: "
-          + ", ".join(f"{n} ({v['sha256'][:12]})" for n, v in prints.items()), file=sys.stderr)
+    log.say(f"completed {len(plan.steps)} steps; final policy: "
+            + ", ".join(f"{n} ({v['sha256'][:12]})" for n, v in prints.items()))
+    log.close()
