@@ -6,7 +6,11 @@ The policy comes from a run directory (its final policy, or a step's mix) or fro
 and then by ``--option`` (e.g. the thesis' 100 s episode for a structure that trains on shorter
 ones). A task with a ``summary`` also reports, per cell, whether the robot fell and its other
 costs. Writes ``grid.json``, ``grid.csv``, ``heatmap.png``, ``curves.png`` and a self-contained
-``report.html`` into the report folder and prints a table on stderr.
+``report.html`` into the report folder and prints a table on stderr. Every evaluation gets a
+folder of its own (``reports/final``, then ``reports/final-2``, ...): a second evaluation never
+replaces an earlier one unless ``--out`` names its folder. The folder is written under a
+temporary name and renamed when complete, so a full disk or a Ctrl-C leaves the earlier report
+whole and no half-written one. Episodes show progress as they finish.
 
 A task that takes ``rng`` gets, per cell and repeat, a generator seeded from the policy's root
 seed, the cell's state and the repeat number: the policy and the defaults see the same noise in
@@ -20,28 +24,36 @@ from __future__ import annotations
 import csv
 import hashlib
 import itertools
+import math
+import os
+import shutil
+import sys
+from concurrent.futures import FIRST_COMPLETED, wait
 from pathlib import Path
 
 import numpy as np
 import yaml
 
-from f3l_cli.errors import StructureError
+from f3l_cli.errors import Interrupted, StructureError
 from f3l_cli.execution.executor import TaskRef, make_executor
 from f3l_cli.f3l.policy import Policy
 from f3l_cli.f3l.step import EVALUATION_STREAM, TaskFrame, task_seed
+from f3l_cli.f3l.structure import MAX_GRID_CELLS, grid_axis
 from f3l_cli.reports import plots
 from f3l_cli.runs.export import open_policy
+from f3l_cli.runs.progress import EpisodeProgress
 from f3l_cli.runs.rundir import utc_now, write_json
 
 DEFAULT_POINTS = 9
 TOLERANCE = 0.05  # a cell is counted as worse than the defaults when its cost exceeds theirs by more
 
 
-def parse_grid(policy: Policy, specs: list[str]) -> list[np.ndarray]:
+def parse_grid(policy: Policy, specs: list[str], repeats: int = 1) -> list[np.ndarray]:
     """One axis per policy state: ``VAR=LO:HI:N`` where given (on the command line, else in the
-    structure's ``evaluation.grid``), else the span of the training ranges with 9 points."""
-    given = _axes(policy, policy.source.get("evaluation", {}).get("grid", []))
-    given.update(_axes(policy, specs))
+    structure's ``evaluation.grid``), else the span of the training ranges with 9 points. At
+    most two states vary, and the grid (times ``repeats``) has at most MAX_GRID_CELLS cells."""
+    given = _axes(policy, policy.source.get("evaluation", {}).get("grid", []), "evaluation.grid")
+    given.update(_axes(policy, specs, "--grid"))
     ranges = policy.source.get("training_ranges", {})
     axes = []
     for name, (low, high) in zip(policy.states, policy.space):
@@ -52,23 +64,28 @@ def parse_grid(policy: Policy, specs: list[str]) -> list[np.ndarray]:
         axes.append(np.array([lo]) if lo == hi else np.linspace(lo, hi, DEFAULT_POINTS))
     if sum(len(a) > 1 for a in axes) > 2:
         raise StructureError("the grid varies more than 2 states; pin the others with --grid VAR=V:V:1")
+    cells = math.prod(len(a) for a in axes)
+    if cells * repeats > MAX_GRID_CELLS:
+        size = " x ".join(str(len(a)) for a in axes if len(a) > 1) + (f" cells x {repeats} repeats" if repeats > 1
+                                                                       else " cells")
+        raise StructureError(f"the grid has {size} = {cells * repeats} episodes of the policy (and as many of "
+                             f"the defaults); one evaluation runs at most {MAX_GRID_CELLS}: give fewer points")
     return axes
 
 
-def _axes(policy: Policy, specs: list[str]) -> dict[str, np.ndarray]:
+def _axes(policy: Policy, specs: list[str], where: str) -> dict[str, np.ndarray]:
     out: dict[str, np.ndarray] = {}
     for spec in specs:
         name, sep, rest = spec.partition("=")
-        parts = rest.split(":")
-        if not sep or name not in policy.states or len(parts) != 3:
-            raise StructureError(f"--grid {spec!r}: expected VAR=LO:HI:N with VAR one of {', '.join(policy.states)}")
-        try:
-            lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
-        except ValueError:
-            raise StructureError(f"--grid {spec!r}: LO and HI must be numbers and N an integer") from None
+        if not sep or name not in policy.states:
+            raise StructureError(f"{where} {spec!r}: expected VAR=LO:HI:N with VAR one of {', '.join(policy.states)}")
+        if name in out:
+            raise StructureError(f"{where} {spec!r}: {name} is given twice; give each state once")
         low, high = policy.space[policy.states.index(name)]
-        if not (lo <= hi and n >= 1 and low <= lo and hi <= high):
-            raise StructureError(f"--grid {spec!r}: need LO <= HI inside the task's range [{low}, {high}] and N >= 1")
+        try:
+            lo, hi, n = grid_axis(rest, low, high)
+        except ValueError as exc:
+            raise StructureError(f"{where} {spec!r}: {exc}") from None
         out[name] = np.linspace(lo, hi, n)
     return out
 
@@ -88,10 +105,15 @@ def parse_options(items: list[str]) -> dict:
 
 
 def default_folder(path: Path, step: str | None) -> Path:
-    """RUN/reports/final (or step-ID) for a run directory, reports/STEM for a policy file."""
-    if path.is_file():
-        return Path("reports") / path.stem
-    return path / "reports" / ("final" if step is None else f"step-{step}")
+    """RUN/reports/final (or step-ID) for a run directory, reports/STEM for a policy file; if
+    that folder holds an earlier report, the first free NAME-2, NAME-3, ..."""
+    base = Path("reports") / path.stem if path.is_file() else \
+        path / "reports" / ("final" if step is None else f"step-{step}")
+    folder, k = base, 1
+    while folder.exists():
+        k += 1
+        folder = base.with_name(f"{base.name}-{k}")
+    return folder
 
 
 def cell_seed(root: int, state: np.ndarray, repeat: int) -> tuple[int, ...]:
@@ -103,12 +125,13 @@ def cell_seed(root: int, state: np.ndarray, repeat: int) -> tuple[int, ...]:
 
 def evaluate(path: str | Path, *, step: str | None = None, grid: list[str] = (), options: list[str] = (),
              json_path: Path | None = None, workers: int = 1, out: Path | None = None, show: bool = True,
-             repeats: int = 1) -> Path:
+             repeats: int = 1, progress: bool | None = None) -> Path:
     if repeats < 1:
         raise StructureError(f"--repeats must be at least 1, got {repeats}")
     policy = open_policy(path, step)
-    folder = default_folder(Path(path), step)
-    axes = parse_grid(policy, list(grid))
+    axes = parse_grid(policy, list(grid), repeats)
+    folder = Path(out) if out else default_folder(Path(path), step)
+    _check_folder(folder)
     task_options = {**policy.task_options, **policy.source.get("evaluation", {}).get("options", {}),
                     **parse_options(list(options))}
     ref = TaskRef(policy.performer, task_options, tuple(policy.source.get("search_path", ())))
@@ -117,11 +140,14 @@ def evaluate(path: str | Path, *, step: str | None = None, grid: list[str] = (),
     offsets = policy.offsets(states)
     root = int(policy.source.get("seed") or 0)
     executor = make_executor(ref, workers)
+    units = _units(policy.performer)
     try:
         # per repeat: the policy on every cell, then the defaults on every cell, with the same seeds
         seeds = [cell_seed(root, s, r) for r in range(repeats) for _ in (0, 1) for s in states]
         jobs = (frame.jobs(states, offsets) + frame.jobs(states, np.zeros_like(offsets))) * repeats
-        outcomes = [f.result() for f in executor.submit(list(jobs), seeds)]
+        outcomes = _run(executor, list(jobs), seeds, progress)
+    except KeyboardInterrupt:
+        raise Interrupted("evaluation stopped by Ctrl-C; nothing was written") from None
     finally:
         executor.close()
     n = len(states)
@@ -146,30 +172,95 @@ def evaluate(path: str | Path, *, step: str | None = None, grid: list[str] = (),
         "structure": policy.source.get("structure_name"), "seed": policy.source.get("seed"),
         "overrides": policy.source.get("overrides", []), "evaluated": utc_now(),
         "grid": {name: [float(a[0]), float(a[-1]), len(a)] for name, a in zip(policy.states, axes)},
-        "cells": cells, "curves": policy.source.get("curves", {})})
-    folder = Path(out) if out else folder
-    folder.mkdir(parents=True, exist_ok=True)
-    write_json(folder / "grid.json", report)
+        "units": units, "cells": cells, "curves": policy.source.get("curves", {})})
+    _write(folder, report, policy, axes, repeats)
     if json_path:
         Path(json_path).parent.mkdir(parents=True, exist_ok=True)
         write_json(Path(json_path), report)
-    with open(folder / "grid.csv", "w", newline="") as f:
+    if show:
+        table(report, policy.states)
+    return folder
+
+
+def _units(performer: str) -> dict[str, str]:
+    """The task's optional ``units`` (state or parameter name -> unit) for labels."""
+    from f3l_cli.errors import TaskError
+    from f3l_cli.tasks.registry import task_class
+    try:
+        units = getattr(task_class(performer), "units", None)
+    except TaskError:
+        return {}
+    return {str(k): str(v) for k, v in units.items()} if isinstance(units, dict) else {}
+
+
+def _run(executor, jobs: list, seeds: list, progress: bool | None) -> list:
+    """Every episode, in order, with progress as they finish: one at a time in this process,
+    all at once on a pool."""
+    with EpisodeProgress(len(jobs), "evaluate", progress) as bar:
+        if executor.workers == 1:
+            outcomes = []
+            for job, seed in zip(jobs, seeds):
+                outcomes.append(executor.submit([job], [seed])[0].result())
+                bar.advance()
+            return outcomes
+        futures = executor.submit(jobs, seeds)
+        pending = set(futures)
+        while pending:
+            done, pending = wait(pending, timeout=1.0, return_when=FIRST_COMPLETED)
+            bar.advance(len(done))
+        return [f.result() for f in futures]
+
+
+REPORT_FILES = frozenset({"grid.json", "grid.csv", "heatmap.png", "curves.png", "report.html"})
+
+
+def _check_folder(folder: Path) -> None:
+    """An --out folder that exists may hold an earlier report (it is replaced), nothing else."""
+    if folder.exists() and (not folder.is_dir() or not {p.name for p in folder.iterdir()} <= REPORT_FILES):
+        raise StructureError(f"--out {folder}: exists and holds more than a report; name a new folder, "
+                             "or one an earlier evaluation wrote")
+
+
+def _write(folder: Path, report: dict, policy: Policy, axes: list, repeats: int) -> None:
+    """The report's files, written into FOLDER.tmp and renamed into place once all are written
+    (an earlier report in an explicit --out folder is replaced only then)."""
+    folder = folder.resolve()
+    tmp = folder.with_name(folder.name + ".tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    try:
+        tmp.mkdir(parents=True)
+        write_json(tmp / "grid.json", report)
+        _csv(tmp / "grid.csv", report["cells"], policy.states, repeats)
+        varying = [i for i, a in enumerate(axes) if len(a) > 1]
+        plots.grid_figure(tmp / "heatmap.png", policy.states, axes, varying, report["cells"], units=report["units"])
+        after = {sid: s.get("after", []) for sid, s in policy.source.get("resolved", {}).get("steps", {}).items()}
+        plots.curve_figure(tmp / "curves.png", report["curves"], policy.source.get("test_ranges"), after=after,
+                           states=policy.states, units=report["units"])
+        plots.html_report(tmp / "report.html", report, [tmp / "heatmap.png", tmp / "curves.png"])
+        if folder.exists():
+            print(f"replacing the report in {folder}", file=sys.stderr)
+            stale = folder.with_name(folder.name + ".old")
+            shutil.rmtree(stale, ignore_errors=True)
+            os.replace(folder, stale)
+            os.replace(tmp, folder)
+            shutil.rmtree(stale)
+        else:
+            os.replace(tmp, folder)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
+def _csv(path: Path, cells: list[dict], states: tuple[str, ...], repeats: int) -> None:
+    with open(path, "w", newline="") as f:
         w = csv.writer(f)
         extra = [k for k in ("fell", "default_fell", "thesis_cost", "default_thesis_cost") if k in cells[0]]
-        w.writerow([*policy.states, *(["repeat"] if repeats > 1 else []), "cost", "default_cost", "difference",
-                    *extra])
+        w.writerow([*states, *(["repeat"] if repeats > 1 else []), "cost", "default_cost", "difference", *extra])
         for c in cells:
             for r, e in enumerate(c.get("repeats", [c])):  # a row per episode
                 diff = None if e["cost"] is None or e["default_cost"] is None else e["cost"] - e["default_cost"]
                 w.writerow([*c["state"].values(), *([r] if repeats > 1 else []), e["cost"], e["default_cost"], diff,
                             *(e.get(k) for k in extra)])
-    varying = [i for i, a in enumerate(axes) if len(a) > 1]
-    plots.grid_figure(folder / "heatmap.png", policy.states, axes, varying, cells)
-    plots.curve_figure(folder / "curves.png", report["curves"], policy.source.get("test_ranges"))
-    plots.html_report(folder / "report.html", report, [folder / "heatmap.png", folder / "curves.png"])
-    if show:
-        table(report, policy.states)
-    return folder
 
 
 def _episode(mine, default) -> dict:
@@ -180,6 +271,8 @@ def _episode(mine, default) -> dict:
             out[prefix + key] = value
         if o.error:
             out[prefix + "error"] = o.error
+        if o.traceback:
+            out[prefix + "traceback"] = o.traceback
     return out
 
 
@@ -193,7 +286,7 @@ def _over_repeats(episodes: list[dict]) -> dict:
             ok = all(v is not None for v in values)
             out[key] = float(np.mean(values)) if ok else None
             out[f"{key}_std"] = float(np.std(values, ddof=1)) if ok else None
-        elif key.endswith("error"):
+        elif key.endswith(("error", "traceback")):
             out[key] = next(v for v in values if v)
         elif all(isinstance(v, bool) for v in values):
             out[key] = sum(values)

@@ -1,15 +1,27 @@
-"""`f3l inspect`: a run directory summarised, as data and as text."""
+"""`f3l inspect`: a run directory, or a recording file, summarised as data and as text.
+
+A run directory is described from its files, and a damaged one too: a checkpoint or result
+that cannot be read is named with what to do, not raised. The recording is checked against
+the run directory: it should hold every rollout the checkpoints and results account for, and
+a recording that lost some (truncated or deleted before a resume) says how many.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from f3l_cli.errors import F3lError
+from f3l_cli.errors import F3lError, RunDirError
+from f3l_cli.f3l.primitive import read_npz
 from f3l_cli.recording.mcap_io import scan_report
+from f3l_cli.recording.run_log import missing_rollouts, recorded
+from f3l_cli.runs.console import NAME as CONSOLE_LOG
 from f3l_cli.runs.rundir import RunDir
 
 
 def describe(path: str | Path) -> dict:
+    if Path(path).is_file():
+        from f3l_cli.recording.telemetry import describe_recording
+        return describe_recording(path)
     rd = RunDir.open(path, lock=False)
     info = rd.info()
     from f3l_cli.f3l.runner import fingerprints
@@ -19,38 +31,80 @@ def describe(path: str | Path) -> dict:
     steps = {}
     for step in plan.steps:
         entry = {"kind": step.kind, "after": list(step.after), "status": "PENDING"}
-        ck = rd.load_checkpoint(step.id) if step.kind == "learn" else None
+        try:
+            ck = rd.load_checkpoint(step.id) if step.kind == "learn" else None
+        except RunDirError as exc:
+            ck = None
+            entry.update(status="DAMAGED", problem=str(exc))
         if ck is not None:
             meta = ck[1]
             entry.update(status="IN PROGRESS", checkpoint={"rollouts": meta["rollouts"], "failed": meta["failed"],
                                                            "rejected": meta["rejected"]})
         if step.id in completed:
-            summary = rd.step_summary(step.id)
-            entry["status"] = "COMPLETED"
-            entry["primitives"] = {n: {"sha256": h} for n, h in summary["primitives"].items()}
-            for key in ("rollouts", "failed", "rejected", "samples", "curve"):
-                if key in summary:
-                    entry[key] = summary[key]
+            _completed(rd, step.id, entry)
+        elif rd.result_dir(step.id).exists():
+            entry["problem"] = (f"{rd.result_dir(step.id)} has no step.json, so the step is not complete; "
+                                f"`f3l resume {rd.path}` redoes it")
         steps[step.id] = entry
     status = info["status"]
     if status == "RUNNING" and not rd.is_live():
         status = "KILLED"  # marked running, but no process holds the directory: resume it
     out = {"run_dir": str(rd.path), "name": info["name"], "status": status, "seed": info["seed"],
+           "structure": info.get("structure"), "overrides": info.get("overrides", []),
            "started": info["started"], "stopped": info["stopped"], "error": info.get("error"),
            "sessions": len(info.get("sessions", [])), "provenance": info["provenance"], "steps": steps}
+    if (rd.path / CONSOLE_LOG).exists():
+        out["console_log"] = str(rd.path / CONSOLE_LOG)
     out["primitives"] = fingerprints(plan, rd)
+    out["recording"] = _recording(rd, [s.id for s in plan.steps if s.kind == "learn"], info)
+    return out
+
+
+def _completed(rd: RunDir, step_id: str, entry: dict) -> None:
     try:
-        rec = scan_report(rd.recording)
-        out["recording"] = {"path": str(rd.recording), "complete": rec.complete, "messages": rec.topics,
-                            "attachments": rec.attachments}
-    except F3lError as exc:
-        out["recording"] = {"path": str(rd.recording), "error": str(exc)}
+        summary = rd.step_summary(step_id)
+        for name in summary["primitives"]:
+            read_npz(rd.result_dir(step_id) / f"{name}.npz")
+    except RunDirError as exc:
+        entry.update(status="DAMAGED", problem=f"{exc}; delete {rd.result_dir(step_id)} and "
+                                               f"`f3l resume {rd.path}` redoes the step")
+        return
+    entry["status"] = "COMPLETED"
+    entry["primitives"] = {n: {"sha256": h} for n, h in summary["primitives"].items()}
+    for key in ("rollouts", "failed", "rejected", "samples", "curve"):
+        if key in summary:
+            entry[key] = summary[key]
+
+
+def _recording(rd: RunDir, learn_steps: list[str], info: dict) -> dict:
+    out = {"path": str(rd.recording)}
+    if not rd.recording.exists():
+        out["error"] = "missing"
+    else:
+        try:
+            rec = scan_report(rd.recording)
+            out.update(complete=rec.complete, messages=rec.topics, attachments=rec.attachments)
+        except F3lError as exc:
+            out["error"] = str(exc)
+    told = rd.rollout_counts(learn_steps)
+    try:
+        held = recorded(rd.recording)[0] if "error" not in out else {}
+    except F3lError:
+        held = {}
+    missing = missing_rollouts(held, told)
+    out.update(rollouts_told=sum(told.values()), rollouts_missing=sum(missing.values()), missing=missing)
+    if info.get("recording_lost"):
+        out["lost_before_resume"] = info["recording_lost"]
     return out
 
 
 def render(info: dict) -> str:
+    if "recording_of" in info:
+        from f3l_cli.recording.telemetry import render_recording
+        return render_recording(info)
     lines = [f"run {info['name']} [{info['status']}] seed {info['seed']}  {info['run_dir']}",
-             f"  started {info['started']}, stopped {info['stopped']}, {info['sessions']} session(s)"]
+             f"  started {info['started']}, stopped {info['stopped']}, {info['sessions']} session(s)",
+             f"  structure {info.get('structure')}; overrides: {' '.join(info.get('overrides') or []) or 'none'}"]
     if info.get("error"):
         lines.append(f"  last error: {info['error']}")
     git = info["provenance"].get("git", {})
@@ -65,13 +119,28 @@ def render(info: dict) -> str:
         elif "checkpoint" in s:
             detail = f" checkpoint at rollout {s['checkpoint']['rollouts']}"
         lines.append(f"  step {sid:<6} {s['kind']:<6} {s['status']:<11}{detail}")
+        if s.get("problem"):
+            lines.append(f"    {s['problem']}")
     for name, p in info["primitives"].items():
         lines.append(f"  primitive {name:<12} sha256 {p['sha256']}  (step {p['step']})")
-    rec = info.get("recording", {})
-    if "messages" in rec:
-        counts = ", ".join(f"{k} {v}" for k, v in sorted(rec["messages"].items()))
-        lines.append(f"  recording {'complete' if rec['complete'] else 'TRUNCATED (salvaged)'}: {counts}; "
-                     f"{rec['attachments']} attachments")
-    elif rec:
-        lines.append(f"  recording: {rec.get('error')}")
+    lines.append(_recording_line(info.get("recording", {})))
+    if info.get("console_log"):
+        lines.append(f"  console log {info['console_log']}")
     return "\n".join(lines)
+
+
+def _recording_line(rec: dict) -> str:
+    if "error" in rec:
+        head = f"  recording: {rec['error']}"
+    else:
+        counts = ", ".join(f"{k} {v}" for k, v in sorted(rec["messages"].items()))
+        head = (f"  recording {'file complete' if rec['complete'] else 'TRUNCATED (read up to its last complete chunk)'}"
+                f": {counts}; {rec['attachments']} attachments")
+    told, missing = rec.get("rollouts_told", 0), rec.get("rollouts_missing", 0)
+    if missing:
+        where = ", ".join(f"step {k}: {v}" for k, v in rec["missing"].items())
+        head += (f"\n  recording INCOMPLETE: holds {told - missing} of the {told} rollouts the run directory "
+                 f"accounts for ({missing} lost: {where})")
+    elif told:
+        head += f"\n  recording holds all {told} rollouts the run directory accounts for"
+    return head

@@ -18,6 +18,12 @@ def _values(cells, key):
     return np.array([np.nan if c.get(key) is None else c[key] for c in cells], dtype=float)
 
 
+def label(name: str, units: dict | None) -> str:
+    """An axis label: the name and, when the task gives one, its unit."""
+    unit = (units or {}).get(name)
+    return f"{name} ({unit})" if unit else name
+
+
 def cost_table(ax, values: np.ndarray, fell: np.ndarray | None, rows: np.ndarray, cols: np.ndarray,
                *, title: str, row_label: str, col_label: str, norm=None, cmap="RdYlGn_r"):
     """The thesis' cell tables (Figs. 5.13, 5.17): one coloured cell per state with its cost, F
@@ -36,32 +42,36 @@ def cost_table(ax, values: np.ndarray, fell: np.ndarray | None, rows: np.ndarray
     return im
 
 
-def grid_figure(path: Path, states: tuple[str, ...], axes, varying: list[int], cells: list[dict]) -> None:
+def grid_figure(path: Path, states: tuple[str, ...], axes, varying: list[int], cells: list[dict], *,
+                units: dict | None = None) -> None:
     """Policy, defaults and difference: cell tables for 2-D grids, curves for 1-D ones.
 
     Policy and defaults each get their own logarithmic colour scale (one shared scale flattens
-    the better of the two); falls are marked F."""
+    the better of the two), each bar labelled with what it measures; falls are marked F; the
+    state axes carry the task's units."""
     cost, base = _values(cells, "cost"), _values(cells, "default_cost")
     has_falls = "fell" in cells[0]
     fell = np.array([bool(c.get("fell")) for c in cells])
     base_fell = np.array([bool(c.get("default_fell")) for c in cells])
+    marks = " (F: fell)" if has_falls else ""
     if len(varying) == 2:
         i, j = varying
         shape = (len(axes[i]), len(axes[j]))
+        rows, cols = label(states[i], units), label(states[j], units)
         fig, ax = plt.subplots(1, 3, figsize=(17, 5.2))
         for k, (v, f, title) in enumerate(((cost, fell, "policy"), (base, base_fell, "task defaults"))):
             g = v.reshape(shape)
             finite = g[np.isfinite(g) & (g > 0)]
             norm = LogNorm(vmin=finite.min(), vmax=finite.max()) if finite.size and finite.min() < finite.max() else None
-            im = cost_table(ax[k], g, f.reshape(shape) if has_falls else None, axes[i], axes[j], title=title,
-                            row_label=states[i], col_label=states[j], norm=norm)
-            fig.colorbar(im, ax=ax[k], label="cost (log scale)")
+            im = cost_table(ax[k], g, f.reshape(shape) if has_falls else None, axes[i], axes[j], title=title + marks,
+                            row_label=rows, col_label=cols, norm=norm)
+            fig.colorbar(im, ax=ax[k], label=f"{title}: cost (no unit; log scale, its own)")
         d = (cost - base).reshape(shape)
         lim = np.nanmax(np.abs(d)) if np.isfinite(d).any() else 1.0
         im = cost_table(ax[2], d, None, axes[i], axes[j], title="policy − defaults (green: lower)",
-                        row_label=states[i], col_label=states[j], cmap="RdYlGn_r")
+                        row_label=rows, col_label=cols, cmap="RdYlGn_r")
         im.set_clim(-lim, lim)
-        fig.colorbar(im, ax=ax[2], label="cost difference")
+        fig.colorbar(im, ax=ax[2], label="policy cost − defaults' cost (linear scale)")
     else:
         fig, ax = plt.subplots(figsize=(7, 4))
         x = axes[varying[0]] if varying else np.arange(len(cells))
@@ -70,7 +80,7 @@ def grid_figure(path: Path, states: tuple[str, ...], axes, varying: list[int], c
         if has_falls:
             ax.plot(x[fell], cost[fell], "rx", ms=10, label="fell (policy)")
             ax.plot(x[base_fell], base[base_fell], "r+", ms=10, label="fell (defaults)")
-        ax.set(xlabel=states[varying[0]] if varying else "cell", ylabel="cost")
+        ax.set(xlabel=label(states[varying[0]], units) if varying else "cell", ylabel="cost (no unit; log scale)")
         ax.set_yscale("log")
         ax.legend()
         ax.grid(alpha=0.3)
@@ -89,28 +99,70 @@ def chains(curves: dict[str, list], ranges: dict[str, list] | None = None) -> li
     return list(groups.values())
 
 
-def curve_figure(path: Path, curves: dict[str, list], ranges: dict[str, list] | None = None) -> None:
-    """Learning curves: one panel per group of steps tested on the same ranges, the steps of a
-    panel laid end to end on its rollout axis (as Fig. 5.16)."""
-    groups = [g for g in chains(curves, ranges) if any(p[1] is not None for s in g for p in curves[s])] or [[]]
-    fig, axs = plt.subplots(1, len(groups), figsize=(5 * len(groups), 3.8), squeeze=False)
-    for ax, group in zip(axs[0], groups):
-        offset = 0
+def curve_panels(curves: dict[str, list], ranges: dict[str, list] | None = None,
+                 after: dict[str, list] | None = None) -> list[list[tuple[str, int]]]:
+    """The learning-curve panels as (step, rollout offset) lists: steps tested on the same
+    ranges share a panel, and a step starts where the panel's last step it comes after (in the
+    DAG, directly or not) ended, at 0 when it comes after none: independent steps are laid
+    over each other, not end to end (which would read as one step getting worse)."""
+    after = after or {}
+
+    def ancestors(sid: str, seen: set) -> set:
+        for parent in after.get(sid, []):
+            if parent not in seen:
+                seen.add(parent)
+                ancestors(parent, seen)
+        return seen
+
+    panels = []
+    for group in chains(curves, ranges):
+        ends: dict[str, int] = {}
+        panel = []
         for sid in group:
-            pts = [p for p in curves[sid] if p[1] is not None]
-            if not pts:
+            done = [p[0] for p in curves[sid] if p[1] is not None]
+            if not done:
                 continue
+            before = ancestors(sid, set())
+            offset = max((end for p, end in ends.items() if p in before), default=0)
+            ends[sid] = offset + done[-1]
+            panel.append((sid, offset))
+        if panel:
+            panels.append(panel)
+    return panels
+
+
+def curve_figure(path: Path, curves: dict[str, list], ranges: dict[str, list] | None = None, *,
+                 after: dict[str, list] | None = None, states: tuple[str, ...] | None = None,
+                 units: dict | None = None) -> None:
+    """Learning curves: one panel per group of steps tested on the same ranges (titled with
+    them), laid out by :func:`curve_panels` (a continuing step as in Fig. 5.16)."""
+    panels = curve_panels(curves, ranges, after) or [[]]
+    fig, axs = plt.subplots(1, len(panels), figsize=(5 * len(panels), 3.8), squeeze=False)
+    for ax, panel in zip(axs[0], panels):
+        for sid, offset in panel:
+            pts = [p for p in curves[sid] if p[1] is not None]
             x = np.array([p[0] for p in pts]) + offset
-            ax.plot(x, [p[1] for p in pts], marker=".", label=f"step {sid}")
-            ax.axvline(offset, color="0.8", lw=0.8)
-            offset = x[-1]
-        ax.set(xlabel="rollouts", ylabel="mean test cost")
+            ax.plot(x, [p[1] for p in pts], marker=".", label=f"step {sid}" + (f" (from {offset})" if offset else ""))
+            if offset:
+                ax.axvline(offset, color="0.8", lw=0.8)
+        ax.set(xlabel="rollouts of the step (a step that continues another starts where it ended)",
+               ylabel="mean test cost (no unit)")
+        if panel and ranges and states and panel[0][0] in ranges:
+            ax.set_title(_tested_on(ranges[panel[0][0]], states, units), fontsize=8)
         ax.grid(alpha=0.3)
-        if group:
+        if panel:
             ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
+
+
+def _tested_on(ranges: list, states: tuple[str, ...], units: dict | None) -> str:
+    parts = []
+    for name, (lo, hi) in zip(states, ranges):
+        unit = f" {units[name]}" if units and name in units else ""
+        parts.append(f"{name} = {lo:g}{unit}" if lo == hi else f"{name} in [{lo:g}, {hi:g}]{unit}")
+    return "tested on " + ", ".join(parts)
 
 
 def html_report(path: Path, report: dict, images: list[Path]) -> None:
@@ -139,9 +191,8 @@ def html_report(path: Path, report: dict, images: list[Path]) -> None:
     body = (f"<h1>f3l evaluation: {html.escape(report['policy'])} policy</h1>"
             f"<table>{context}</table><p>primitives: {html.escape(', '.join(report['primitives']))}</p>"
             f"<p>{summary}</p>{imgs}"
-            "<table border=1 cellpadding=3><tr>" + "".join(f"<th>{html.escape(s)}</th>" for s in states)
+            "<table border=1 cellpadding=3><tr>"
+            + "".join(f"<th>{html.escape(label(s, report.get('units')))}</th>" for s in states)
             + "<th>cost</th><th>defaults</th></tr>" + rows + "</table>")
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(f"<!doctype html><html><head><meta charset='utf-8'><title>f3l evaluation</title></head>"
-                   f"<body style='font-family:sans-serif'>{body}</body></html>", encoding="utf-8")
-    tmp.replace(path)
+    path.write_text(f"<!doctype html><html><head><meta charset='utf-8'><title>f3l evaluation</title></head>"
+                    f"<body style='font-family:sans-serif'>{body}</body></html>", encoding="utf-8")

@@ -29,6 +29,7 @@ class DarwinSlopes:
 
     state_space = {"s_frontal": (-0.2, 0.2), "s_lateral": (-0.2, 0.2)}
     parameters = {name: DEFAULTS[name] for name in GAIT_PARAMETERS}
+    units = {"s_frontal": "rad", "s_lateral": "rad", **{name: "deg" for name in GAIT_PARAMETERS}}
 
     def __init__(self, *, fade_s: float = 67.0, hold_s: float = 33.0, ankle_feedback: bool = True,
                  direction_feedback: bool = True, physics_hz: float = 500.0,

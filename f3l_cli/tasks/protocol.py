@@ -12,7 +12,8 @@ A task is a class with two ordered class attributes and one method::
 The framework adds the mix's offsets to the defaults, so ``params`` are what the task runs.
 Costs must be finite and positive; anything else is recorded as a failed rollout.
 
-Optionally, ``summary(state, params) -> dict`` returns the cost under "cost" together with
+Optionally, a class attribute ``units = {name: unit}`` gives the unit of states and parameters
+("rad", "deg") for the reports' axes. Optionally, ``summary(state, params) -> dict`` returns the cost under "cost" together with
 JSON values that explain it (a walking task: "fell", "fall_time", the thesis' cost beside a
 modified one); when it exists the framework calls it instead of ``cost`` and keeps the rest in
 the recording and the evaluation reports.

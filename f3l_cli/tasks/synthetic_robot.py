@@ -42,6 +42,7 @@ class SyntheticRobot:
 
     state_space = {"s_frontal": (-0.2, 0.2), "s_lateral": (-0.2, 0.2)}
     parameters = {name: 0.0 for name in FRONTAL + LATERAL}
+    units = {"s_frontal": "rad", "s_lateral": "rad"}
 
     def __init__(self, *, busy_ms: float = 0.0):
         if isinstance(busy_ms, bool) or not isinstance(busy_ms, (int, float)) or not math.isfinite(busy_ms) or busy_ms < 0:
