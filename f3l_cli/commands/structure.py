@@ -22,7 +22,7 @@ def _argv() -> list[str]:
 WORKERS_HELP = ("Rollouts in parallel: local worker processes, or Ray actors (default 1; with "
                 "--address, one actor per CPU of the cluster).")
 EXECUTOR_HELP = ("'local' (this process, or a process pool with --workers) or 'ray' (the optional extra: "
-                 "pip install -e '.\\[ray]').")
+                 "pip install -e '.[ray]').")
 ADDRESS_HELP = "With --executor ray: an existing cluster ('auto', or HOST:PORT); default: start a local Ray."
 
 
@@ -33,7 +33,7 @@ def run(structure: Path = typer.Argument(..., help="The YAML learning structure.
         workers: Optional[int] = typer.Option(None, "--workers", min=1, help=WORKERS_HELP),
         executor: str = typer.Option("local", "--executor", help=EXECUTOR_HELP),
         address: Optional[str] = typer.Option(None, "--address", help=ADDRESS_HELP),
-        set_: List[str] = typer.Option([], "--set", help="Override a key: dotted.key=value (value is YAML)."),
+        set_: List[str] = typer.Option([], "--set", metavar="KEY=VALUE", help="Override a key: dotted.key=value (value is YAML; repeatable)."),
         ) -> None:
     """Validate, compile and run every step, checkpointing and recording; prints the run directory."""
     from f3l_cli.runs.session import start
@@ -71,7 +71,7 @@ def _check_executor(executor: str, address: str | None) -> None:
 
 
 def validate(structure: Path = typer.Argument(..., help="The YAML learning structure."),
-             set_: List[str] = typer.Option([], "--set", help="Override a key: dotted.key=value."),
+             set_: List[str] = typer.Option([], "--set", metavar="KEY=VALUE", help="Override a key: dotted.key=value (repeatable)."),
              resolved: bool = typer.Option(False, "--resolved", help="Print the resolved structure as JSON.")) -> None:
     """Check a structure (keys, names, DAG, ranges, settings); exit 0 if it can run."""
     from f3l_cli.f3l.structure import compile_file
@@ -94,18 +94,32 @@ def graph(structure: Path = typer.Argument(..., help="The YAML learning structur
     typer.echo(render(compile_file(structure)))
 
 
-def inspect(run_dir: Path = typer.Argument(..., help="A run directory."),
-            as_json: bool = typer.Option(False, "--json", help="Print JSON on stdout.")) -> None:
-    """What a run holds: status, steps, rollouts, checkpoints, costs, primitive fingerprints."""
+def inspect(run_dir: Path = typer.Argument(..., help="A run directory, or a recording (.mcap: a walk's or a run's)."),
+            as_json: bool = typer.Option(False, "--json", help="Print JSON on stdout."),
+            salvage: Optional[Path] = typer.Option(None, "--salvage", metavar="OUT.mcap",
+                                                   help="With a recording: write what it holds (a torn file up to "
+                                                        "its last complete chunk) as a complete, indexed copy here.")
+            ) -> None:
+    """What a run holds: status, overrides, steps, rollouts, checkpoints, costs, primitive
+    fingerprints, whether the recording holds every rollout; or what a recording holds."""
     from f3l_cli.reports.inspect import describe, render
+    if salvage is not None:
+        from f3l_cli.recording.mcap_io import salvage as salvage_to
+        if not run_dir.is_file():
+            raise StructureError(f"--salvage reads a recording file; {run_dir} is not one")
+        if salvage.exists() or not salvage.parent.is_dir():
+            raise StructureError(f"--salvage {salvage}: name a new file in an existing folder (the recording "
+                                 "itself is never rewritten)")
+        report = salvage_to(run_dir, salvage)
+        typer.echo(f"wrote {salvage}: {report.messages} messages, {report.attachments} attachments", err=True)
     info = describe(run_dir)
     typer.echo(json.dumps(info, indent=2, default=str) if as_json else render(info))
 
 
 def evaluate(source: Path = typer.Argument(..., help="A run directory, or a policy file from `f3l export`."),
              step: Optional[str] = typer.Option(None, "--step", help="Evaluate this step's mix (run directories; default: the final policy)."),
-             grid: List[str] = typer.Option([], "--grid", help="VAR=LO:HI:N (repeat for 2-D)."),
-             option: List[str] = typer.Option([], "--option", help="Task option KEY=VALUE (YAML) for the evaluation, e.g. hold_s=33."),
+             grid: List[str] = typer.Option([], "--grid", metavar="VAR=LO:HI:N", help="An axis of the grid (repeat for 2-D)."),
+             option: List[str] = typer.Option([], "--option", metavar="KEY=VALUE", help="Task option (YAML value) for the evaluation, e.g. hold_s=33."),
              json_path: Optional[Path] = typer.Option(None, "--json", help="Also write the JSON here."),
              workers: int = typer.Option(1, "--workers", min=1, help="Local worker processes for grid cells."),
              out: Optional[Path] = typer.Option(None, "--out", help="Report folder (default RUN/reports/NAME, or reports/POLICY)."),

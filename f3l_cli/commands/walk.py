@@ -1,19 +1,27 @@
 """`f3l walk`: one DARwIn-OP episode in PyBullet or MuJoCo, with its JSON summary, plot and MCAP telemetry.
 
-The summary JSON goes to stdout (and to --json); progress and notes go to stderr.
+The summary JSON goes to stdout (and to --json); progress and notes go to stderr. Every output
+path is checked before the episode starts (a walk takes minutes: a typo must not cost them).
+The summary carries the thesis' cost, which is defined on its 100 s episode and grows as an
+episode shortens, beside the normalized one, which compares across episode lengths.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import os
 import sys
 from pathlib import Path
 from typing import Optional
 
 import typer
 
-from f3l_cli.errors import InputError
+from f3l_cli.errors import InputError, Interrupted
+
+COST_NOTE = ("cost: the thesis' C_final (section 5.3.3), defined on its 100 s episode: the shorter the episode, "
+             "the higher the cost of the same walk; normalized_cost: the same with the rewards scaled to 100 s, "
+             "comparable across episode lengths (equal to cost on a 100 s episode)")
 
 
 def _parse_params(items: list[str]) -> dict[str, float]:
@@ -98,6 +106,44 @@ def _real_time(inner, dt: float):
     return paced
 
 
+def _check_writable(path: Path, flag: str) -> None:
+    """Refuse an output that cannot be written, by trying: open it for appending (a new file
+    is removed again), which is what the write will need, whoever runs it."""
+    if not path.parent.is_dir():
+        problem = "is not a folder" if path.parent.exists() else "does not exist"
+        raise InputError(f"{flag} {path}: folder {path.parent} {problem}")
+    if path.is_dir():
+        raise InputError(f"{flag} {path}: is a folder; name a file")
+    existed = path.exists()
+    try:
+        with open(path, "ab"):
+            pass
+    except OSError as exc:
+        raise InputError(f"{flag} {path}: cannot be written ({exc.strerror or exc}); choose another place") from None
+    if not existed:
+        os.unlink(path)
+
+
+def _has_display() -> bool:
+    return sys.platform != "linux" or bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
+def _cost_line(summary: dict) -> str:
+    if abs(summary["duration_s"] - 100.0) < 1e-9:
+        return f"cost {summary['cost']:.4g}"
+    return (f"cost {summary['cost']:.4g} (the thesis': it assumes 100 s, and this episode lasts "
+            f"{summary['duration_s']:g} s), normalized cost {summary['normalized_cost']:.4g} (rewards scaled "
+            "to 100 s: compare this one across lengths)")
+
+
+def _summary(result, duration: float) -> dict:
+    out = result.summary()
+    out["normalized_cost"] = result.scored(normalized=True)
+    out["duration_s"] = duration
+    out["cost_note"] = COST_NOTE
+    return out
+
+
 def plot_walk(walks: list, path: Path, *, title: str, pivot=None) -> None:
     """The torso's ground track (Figs. 5.14, 5.15, 5.18) and the heading against its goal, for
     one or more (label, result) walks side by side."""
@@ -109,8 +155,9 @@ def plot_walk(walks: list, path: Path, *, title: str, pivot=None) -> None:
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.5))
     for label, result in walks:
         fell = f", fell at {result.fall_time:.1f} s" if result.fell else ""
-        line, = ax.plot(result.track[:, 0], result.track[:, 1], lw=1.2,
-                        label=f"{label}: cost {result.cost:.3g}{fell}")
+        normalized = result.scored(normalized=True)
+        cost = f"cost {result.cost:.3g}" + (f" (normalized {normalized:.3g})" if normalized != result.cost else "")
+        line, = ax.plot(result.track[:, 0], result.track[:, 1], lw=1.2, label=f"{label}: {cost}{fell}")
         ax.plot(*result.track[-1], "x" if result.fell else "s", color=line.get_color())
         bx.plot(result.times, [math.degrees(h) for h in result.headings], color=line.get_color(),
                 label=f"{label}: heading θ")
@@ -140,10 +187,12 @@ def plot_walk(walks: list, path: Path, *, title: str, pivot=None) -> None:
 def walk(
     s_frontal: float = typer.Option(0.0, "--s-frontal", help="Frontal slope (rad); < 0 walks uphill."),
     s_lateral: float = typer.Option(0.0, "--s-lateral", help="Lateral slope (rad); < 0: ground higher on the right."),
-    duration: Optional[float] = typer.Option(None, "--duration", help="Episode length (s); default fade + hold."),
+    duration: Optional[float] = typer.Option(None, "--duration", help="Episode length (s); default fade + hold. The "
+                                             "thesis' cost assumes 100 s; the summary's normalized_cost compares "
+                                             "across lengths."),
     fade: float = typer.Option(67.0, "--fade", help="Seconds over which slopes and parameters fade in."),
     hold: float = typer.Option(33.0, "--hold", help="Seconds held at the targets after the fade."),
-    param: list[str] = typer.Option([], "--param", help="NAME=VALUE, absolute target of a controller parameter (repeatable)."),
+    param: list[str] = typer.Option([], "--param", metavar="NAME=VALUE", help="Absolute target of a controller parameter (repeatable)."),
     policy: Optional[Path] = typer.Option(None, "--policy", help="A policy file (`f3l export`) or a run directory: its parameters at the episode's slopes (--param still wins)."),
     adapt: Optional[bool] = typer.Option(None, "--adapt/--no-adapt", help="With --policy: re-query it with the slopes the robot faces as it turns (default: on with --pivot)."),
     compare: bool = typer.Option(False, "--compare", help="With --policy: also walk the defaults; one plot with both, their summary under 'defaults' in the JSON."),
@@ -163,7 +212,8 @@ def walk(
     plot: Optional[Path] = typer.Option(None, "--plot", help="Write the trajectory plot (PNG) here."),
     json_path: Optional[Path] = typer.Option(None, "--json", help="Write the summary JSON here (it also goes to stdout)."),
 ) -> None:
-    """Walk one episode and report: fell, fall_time, distance_forward, heading error, cost, speed."""
+    """Walk one episode and report: fell, fall_time, distance_forward, heading error, cost (the thesis'
+    and normalized), speed."""
     from f3l_cli.sim import episode
     from f3l_cli.sim.cost import physics_substeps
     from f3l_cli.sim.feedback import FeedbackSwitches
@@ -184,6 +234,9 @@ def walk(
     check_engine(engine)
     if engine != "pybullet" and gui:
         raise InputError("--gui is PyBullet's window; with --engine mujoco record telemetry (--record) instead")
+    if gui and not _has_display():
+        raise InputError("--gui needs a display, and none is set (DISPLAY is empty); record telemetry with "
+                         "--record and open it in Foxglove instead")
     if solver_iterations < 1:
         raise InputError("--solver-iterations must be ≥ 1")
     for name, value in (("--servo-noise", servo_noise), ("--imu-noise", imu_noise)):
@@ -191,12 +244,13 @@ def walk(
             raise InputError(f"{name} must be a standard deviation ≥ 0 (rad), got {value}")
     if heading_goal is not None and pivot is not None:
         raise InputError("give --heading-goal or --pivot, not both")
-    for out in (record, plot, json_path):
-        if out is not None and not out.parent.exists():
-            raise InputError(f"{out}: folder {out.parent} does not exist")
-
     if plot is not None and plot.suffix.lower() not in (".png", ".pdf", ".svg"):
         raise InputError(f"--plot {plot}: the plot is written as PNG, PDF or SVG; name it .png, .pdf or .svg")
+    named = [(flag, out) for flag, out in (("--record", record), ("--plot", plot), ("--json", json_path)) if out]
+    if len({out.resolve() for _, out in named}) < len(named):
+        raise InputError("--record, --plot and --json must name different files")
+    for flag, out in named:
+        _check_writable(out, flag)
     if adapt and policy is None:
         raise InputError("--adapt needs --policy")
     if compare and policy is None:
@@ -231,43 +285,51 @@ def walk(
             "s_frontal": s_frontal, "s_lateral": s_lateral, "fade_s": fade, "hold_s": hold,
             "duration_s": config.duration, "params": json.dumps(config.params), "heading_goal": goal_text,
             "policy": str(policy) if policy else "", "adapt": str(adapt_fn is not None),
-            "engine": engine, "physics_hz": physics_hz, "solver_iterations": solver_iterations})
+            "engine": engine, "physics_hz": physics_hz, "solver_iterations": solver_iterations},
+            s_frontal=s_frontal, s_lateral=s_lateral, fade_s=fade)
         on_step = recorder.record
     if gui:
         on_step = _real_time(on_step, episode.CONTROL_DT)
     typer.echo(f"walking {config.duration:g} s (s_frontal {s_frontal:+.3f}, s_lateral {s_lateral:+.3f}) ...", err=True)
     try:
         result = episode.run(config, on_step=on_step)
+        summary = _summary(result, config.duration)
+        if recorder is not None:
+            recorder.result(summary)
+        walks = [("policy" if policy else "walk", result)]
+        if compare:
+            from dataclasses import replace
+            typer.echo("walking the same episode with the defaults ...", err=True)
+            defaults = episode.run(replace(config, params=dict(explicit), adapt=None))
+            walks.append(("defaults", defaults))
+    except KeyboardInterrupt:
+        kept = f"; {record} holds the walk up to the stop" if record is not None else ""
+        raise Interrupted(f"walk stopped by Ctrl-C{kept}") from None
     finally:
         if recorder is not None:
             recorder.close()
-    walks = [("policy" if policy else "walk", result)]
-    if compare:
-        from dataclasses import replace
-        typer.echo("walking the same episode with the defaults ...", err=True)
-        defaults = episode.run(replace(config, params=dict(explicit), adapt=None))
-        walks.append(("defaults", defaults))
-    summary = result.summary()
     summary.update({"s_frontal": s_frontal, "s_lateral": s_lateral, "heading_goal": goal_text,
                     "params": config.params, "policy": str(policy) if policy else None,
                     "adapt": adapt_fn is not None, "ankle_feedback": not no_ankle_feedback,
                     "direction_feedback": not no_direction_feedback, "engine": engine, "physics_hz": physics_hz,
                     "solver_iterations": solver_iterations,
                     "noise": {"servo_rad": servo_noise, "imu_rad": imu_noise, "seed": noise_seed}})
-    if plot is not None:
-        title = f"s_frontal {s_frontal:+.3f}, s_lateral {s_lateral:+.3f}, goal {goal_text}"
-        plot_walk(walks, plot, title=title, pivot=pivot_xy)
     if compare:
-        summary["defaults"] = walks[1][1].summary()
+        summary["defaults"] = _summary(walks[1][1], config.duration)
     outputs = {k: str(v) for k, v in (("json", json_path), ("plot", plot), ("record", record)) if v is not None}
     summary["outputs"] = outputs
     text = json.dumps(summary, indent=2)
+    # the summary first: a plot that fails to write cannot take it with it
+    sys.stdout.write(text + "\n")
+    sys.stdout.flush()
     if json_path is not None:
         json_path.write_text(text + "\n")
     typer.echo(f"{'fell at %.2f s' % result.fall_time if result.fell else 'no fall'}; "
-               f"{result.distance_forward:.2f} m forward; cost {result.cost:.4g}; "
+               f"{result.distance_forward:.2f} m forward; {_cost_line(summary)}; "
                f"{summary['speed_factor']:.1f}x real time", err=True)
-    sys.stdout.write(text + "\n")
+    if plot is not None:
+        title = f"s_frontal {s_frontal:+.3f}, s_lateral {s_lateral:+.3f}, goal {goal_text}"
+        plot_walk(walks, plot, title=title, pivot=pivot_xy)
 
 
 def register(app: typer.Typer) -> None:

@@ -1,9 +1,12 @@
 """`f3l walk` as a user runs it: a subprocess writing real JSON, PNG and MCAP files."""
 
 import json
+import math
 import os
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -36,6 +39,9 @@ def test_walk_prints_its_summary_json_on_stdout_and_writes_the_files(walked):
         assert key in summary
     assert summary["sim_seconds"] == pytest.approx(2.0)
     assert summary["fell"] is False
+    # the thesis' cost is defined on 100 s: a 2 s walk says so and gives the comparable one beside it
+    assert summary["normalized_cost"] < summary["cost"] and "100 s" in summary["cost_note"]
+    assert "assumes 100 s" in done.stderr and "normalized cost" in done.stderr
     assert (out / "w.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "walking" in done.stderr  # progress goes to stderr
 
@@ -45,11 +51,12 @@ def test_the_telemetry_reads_back_at_the_control_rate(walked):
     by_topic = {}
     for topic, t_ns, message in read_messages(out / "w.mcap"):
         by_topic.setdefault(topic, []).append((t_ns, message))
-    assert set(by_topic) == {"/tf", "/torso_pose", "/joint_states", "/foot_pads", "/walk_state"}
-    assert all(len(v) == 251 for v in by_topic.values())  # 2 s at 8 ms, both ends
-    t0, tf = by_topic["/tf"][1]
-    assert t0 == 8_000_000 and tf["transforms"][0]["child_frame_id"] == "torso"
-    assert len(tf["transforms"]) == 29  # world → torso and every other link in its parent
+    per_step = {"/tf", "/torso_pose", "/joint_states", "/foot_pads", "/walk_state"}
+    assert set(by_topic) == per_step | {"/robot", "/ground", "/walk_result"}  # the model and ground: every second
+    assert all(len(by_topic[t]) == 251 for t in per_step)  # 2 s at 8 ms, both ends
+    (t0, _), (t1, tf) = by_topic["/tf"][:2]
+    assert t1 - t0 == 8_000_000 and tf["transforms"][1]["child_frame_id"] == "torso"
+    assert len(tf["transforms"]) == 30  # level → world (the slope), world → torso, every other link in its parent
     joints = by_topic["/joint_states"][-1][1]
     assert len(joints["name"]) == 12 == len(joints["position"])
     goal = by_topic["/walk_state"][-1][1]["heading_goal_deg"]
@@ -60,6 +67,76 @@ def test_the_telemetry_reads_back_at_the_control_rate(walked):
     carried = [sum(m[k] for k in m if k.count("_") == 2) for m in pads]
     assert sum(carried) / len(carried) == pytest.approx(2.925 * 9.81, rel=0.2)  # the weight, on average
     assert [name for name, _, _ in read_attachments(out / "w.mcap")] == ["darwin_op_rigid_upper.urdf"]
+
+
+@pytest.fixture(scope="module")
+def uphill(tmp_path_factory):
+    out = tmp_path_factory.mktemp("uphill")
+    before = time.time_ns()
+    done = f3l("walk", "--s-frontal", "-0.1", "--fade", "0", "--duration", "1.2", "--record", "up.mcap", cwd=out)
+    assert done.returncode == 0, done.stderr
+    return out / "up.mcap", before, time.time_ns()
+
+
+def test_foxglove_sees_the_model_on_a_tilted_ground_at_wall_clock_times(uphill):
+    path, before, after = uphill
+    by_topic = {}
+    for topic, t_ns, message in read_messages(path):
+        by_topic.setdefault(topic, []).append((t_ns, message))
+    assert before <= by_topic["/tf"][0][0] <= after  # stamped from the walk's wall-clock start, not 1970
+    (_, robot), = by_topic["/robot"][:1]
+    placed = {t["child_frame_id"] for t in by_topic["/tf"][0][1]["transforms"]}
+    links = {e["frame_id"] for e in robot["entities"]}
+    assert len(links) >= 20 and links <= placed  # a shape per link, in a frame /tf places
+    assert all(e["frame_locked"] and (e["cubes"] or e["cylinders"] or e["spheres"]) for e in robot["entities"])
+    assert "torso" in links
+    (_, ground), = by_topic["/ground"][:1]
+    assert [e["frame_id"] for e in ground["entities"]] == ["world"]
+    tilt = by_topic["/tf"][-1][1]["transforms"][0]
+    assert (tilt["parent_frame_id"], tilt["child_frame_id"]) == ("level", "world")
+    q = tilt["rotation"]
+    rises = 2 * (q["x"] * q["z"] - q["w"] * q["y"])  # the ground's forward axis, seen from the level frame
+    assert rises == pytest.approx(math.sin(0.1), abs=1e-9)  # uphill ahead, by the slope
+    assert by_topic["/walk_state"][-1][1]["s_frontal"] == pytest.approx(-0.1)
+    assert len(by_topic["/walk_result"]) == 1
+
+
+def test_inspect_reads_a_walk_recording_and_salvages_a_torn_one(uphill, tmp_path):
+    path, _, _ = uphill
+    whole = f3l("inspect", path, cwd=tmp_path)
+    assert whole.returncode == 0, whole.stderr
+    assert "walk recording" in whole.stdout and ": complete" in whole.stdout and "no fall" in whole.stdout
+    torn = tmp_path / "torn.mcap"
+    torn.write_bytes(path.read_bytes()[: int(path.stat().st_size * 0.6)])
+    shown = f3l("inspect", torn, cwd=tmp_path)
+    assert shown.returncode == 0 and "Traceback" not in shown.stderr
+    assert "TRUNCATED" in shown.stdout and "of the 1.2 s walk recorded; no result" in shown.stdout
+    assert "--salvage" in shown.stdout
+    salvaged = f3l("inspect", torn, "--salvage", "fixed.mcap", "--json", cwd=tmp_path)
+    assert salvaged.returncode == 0, salvaged.stderr
+    info = json.loads(f3l("inspect", tmp_path / "fixed.mcap", "--json", cwd=tmp_path).stdout)
+    assert info["complete"] is True and info["recording_of"] == "walk"
+    assert 0 < info["walk"]["steps"] == json.loads(salvaged.stdout)["walk"]["steps"] < 151
+    again = f3l("inspect", torn, "--salvage", "fixed.mcap", cwd=tmp_path)
+    assert again.returncode == 2 and "name a new file" in again.stderr  # never overwrites
+
+
+def test_a_walk_killed_mid_way_keeps_a_readable_recording(tmp_path):
+    path = tmp_path / "k.mcap"
+
+    def steps_on_disk():
+        return sum(1 for _ in read_messages(path, "/walk_state")) if path.exists() else 0
+    proc = subprocess.Popen([*F3L, "walk", "--duration", "10", "--record", path.name], cwd=tmp_path, env=ENV,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    end = time.time() + 240
+    while proc.poll() is None and steps_on_disk() == 0 and time.time() < end:
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGKILL)  # as soon as the first simulated second is on disk
+    proc.wait(timeout=30)
+    shown = f3l("inspect", path, cwd=tmp_path)
+    assert shown.returncode == 0 and "TRUNCATED" in shown.stdout and "no result" in shown.stdout
+    info = json.loads(f3l("inspect", path, "--json", cwd=tmp_path).stdout)
+    assert info["complete"] is False and info["walk"]["result"] is None and info["walk"]["steps"] > 0
 
 
 @pytest.mark.parametrize("args, message", [

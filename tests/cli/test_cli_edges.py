@@ -1,0 +1,126 @@
+"""The command line at its edges (issue 11), as a user meets it: `f3l` subprocesses given
+mistaken options, outputs that cannot be written, tasks that return something that is not a
+cost, and the conveniences (`--version`, completion, plain help)."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+HERE = Path(__file__).parent
+STRUCTURE = HERE.parent / "runs" / "structure_small.yaml"
+F3L = [sys.executable, "-m", "f3l_cli"]
+ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
+
+
+def f3l(*args, cwd=None, env=None):
+    return subprocess.run([*F3L, *map(str, args)], capture_output=True, text=True, timeout=300, cwd=cwd,
+                          env=env or ENV)
+
+
+def one_error_line(proc, *fragments):
+    assert proc.returncode != 0
+    assert "Traceback" not in proc.stderr, proc.stderr
+    errors = [line for line in proc.stderr.splitlines() if line.startswith("error: ")]
+    assert len(errors) == 1, proc.stderr
+    for fragment in fragments:
+        assert fragment in errors[0], errors[0]
+    return errors[0]
+
+
+# -- 4. `f3l walk` checks every output before it simulates ----------------------------------------
+@pytest.mark.parametrize("flag", ["--json", "--plot", "--record"])
+def test_walk_refuses_an_output_it_cannot_write_before_walking(flag, tmp_path):
+    name = {"--json": "x.json", "--plot": "x.png", "--record": "x.mcap"}[flag]
+    (tmp_path / "a_file").write_text("")
+    (tmp_path / name).mkdir()
+    inside_a_file = f3l("walk", "--duration", "1", flag, f"a_file/{name}", cwd=tmp_path)
+    one_error_line(inside_a_file, flag, "a_file is not a folder")
+    a_folder = f3l("walk", "--duration", "1", flag, name, cwd=tmp_path)
+    one_error_line(a_folder, flag, "is a folder; name a file")
+    for done in (inside_a_file, a_folder):
+        assert "walking" not in done.stderr and done.stdout == ""  # refused before the episode
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["a_file", name])
+
+
+def test_walk_refuses_two_outputs_in_one_file(tmp_path):
+    one_error_line(f3l("walk", "--duration", "1", "--json", "w.json", "--record", "w.json", cwd=tmp_path),
+                   "must name different files")
+
+
+def test_walk_gui_without_a_display_says_so(tmp_path):
+    env = {k: v for k, v in ENV.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    done = f3l("walk", "--gui", "--duration", "1", cwd=tmp_path, env=env)
+    assert done.returncode == 2
+    one_error_line(done, "--gui needs a display", "--record")
+
+
+# -- 9. messages that name the right culprit -------------------------------------------------------
+def test_setting_a_key_of_a_step_the_file_lacks_is_refused_naming_the_option():
+    line = one_error_line(f3l("validate", STRUCTURE, "--set", "steps.9.settings.samplesToStop=3"),
+                          "--set steps.9.settings.samplesToStop=3", "no step '9'", "steps: 1, 2, 3, 4, 5, 6")
+    assert ".yaml:" not in line  # not the file's line 8
+
+
+def test_a_bad_seed_is_blamed_on_the_option_not_the_yaml(tmp_path):
+    line = one_error_line(f3l("run", STRUCTURE, "--seed", "-1", "--run-dir", tmp_path / "run"),
+                          "--seed -1", "greater than or equal to 0")
+    assert ".yaml" not in line and not (tmp_path / "run").exists()
+
+
+@pytest.mark.parametrize("how", ["file", "--set"])
+def test_a_yaml_boolean_where_a_number_belongs_says_how_it_was_read(how, tmp_path):
+    if how == "file":
+        path = tmp_path / "s.yaml"
+        path.write_text(STRUCTURE.read_text().replace("samplesToStop: 240", "samplesToStop: no"))
+        done = f3l("validate", path)
+    else:
+        done = f3l("validate", STRUCTURE, "--set", "defaults.samplesToStop=off")
+    one_error_line(done, "samplesToStop", "got false", "YAML reads yes/no/on/off")
+
+
+TASKS = '''
+import numpy as np
+
+class Text:
+    state_space = {"s": (-1.0, 1.0)}
+    parameters = {"g": 0.0}
+    def cost(self, state, params):
+        return np.array("0.5")  # a 0-d array of text: float() would take it
+
+class Negative:
+    state_space = {"s": (-1.0, 1.0)}
+    parameters = {"g": 0.0}
+    def cost(self, state, params):
+        return -0.5
+'''
+
+
+@pytest.mark.parametrize("task, message", [("Text", "task returned ndarray array('0.5'"),
+                                           ("Negative", "costs must be > 0 to learn from")])
+def test_a_task_returning_no_usable_cost_is_refused_with_why(task, message, tmp_path):
+    (tmp_path / "tasks.py").write_text(TASKS)
+    done = f3l("check-task", f"tasks:{task}", cwd=tmp_path)
+    one_error_line(done, "checks failed (cost)")
+    failed = [line for line in done.stdout.splitlines() + done.stderr.splitlines() if line.startswith("FAIL cost")]
+    assert failed and message in failed[0], done.stdout + done.stderr
+
+
+# -- 10. --version, completion, help that shows no value for a flag -------------------------------
+def test_version_names_the_package_and_its_revision():
+    done = f3l("--version")
+    assert done.returncode == 0 and done.stdout.startswith("f3l 0.")
+    assert "git " in done.stdout
+
+
+def test_help_offers_shell_completion_and_flags_take_no_value():
+    root = f3l("--help")
+    assert root.returncode == 0 and "--install-completion" in root.stdout and "runs" in root.stdout
+    for command in ("run", "inspect", "evaluate", "walk"):
+        text = f3l(command, "--help").stdout
+        assert "<bool>" not in text and "BOOLEAN" not in text, text
+    assert "--set KEY=VALUE" in f3l("run", "--help").stdout
+    completion = f3l("--show-completion", "bash", env={**ENV, "SHELL": "/bin/bash"})
+    assert completion.returncode == 0 and "complete" in completion.stdout
