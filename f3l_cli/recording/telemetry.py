@@ -39,6 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
+from f3l_cli.errors import RecordingError
 from f3l_cli.recording.mcap_io import McapLog, foxglove_time, read_messages, read_metadata, scan_report
 
 CONTROL_DT = 0.008
@@ -278,6 +279,8 @@ def describe_recording(path: str | Path) -> dict:
     chunk): messages per topic and, for a walk, its settings, how much of it was recorded and
     its result."""
     report = scan_report(path)
+    if not report.complete and not (report.messages or report.attachments or report.metadata):
+        raise RecordingError(f"{path} holds no records: it is empty, or was cut before its first one")
     meta = read_metadata(path)
     out = {"recording_of": "walk" if "f3l.walk" in meta else "run" if "run" in meta else "unknown",
            "path": str(path), "complete": report.complete, "messages": report.topics,

@@ -119,6 +119,9 @@ def test_inspect_reads_a_walk_recording_and_salvages_a_torn_one(uphill, tmp_path
     assert 0 < info["walk"]["steps"] == json.loads(salvaged.stdout)["walk"]["steps"] < 151
     again = f3l("inspect", torn, "--salvage", "fixed.mcap", cwd=tmp_path)
     assert again.returncode == 2 and "name a new file" in again.stderr  # never overwrites
+    (tmp_path / "empty.mcap").write_bytes(b"")  # a walk killed before its first record
+    empty = f3l("inspect", "empty.mcap", cwd=tmp_path)
+    assert empty.returncode == 1 and empty.stderr.startswith("error: empty.mcap holds no records")
 
 
 def test_a_walk_killed_mid_way_keeps_a_readable_recording(tmp_path):
