@@ -253,7 +253,7 @@ def test_f3l_walk_on_mujoco_writes_its_summary_and_telemetry(tmp_path):
     summary = json.loads(done.stdout)
     assert summary["engine"] == "mujoco" and summary["sim_seconds"] == pytest.approx(2.0) and not summary["fell"]
     tf = [m for topic, _, m in read_messages(tmp_path / "w.mcap") if topic == "/tf"]
-    assert len(tf) == 251 and len(tf[-1]["transforms"]) == 29
+    assert len(tf) == 251 and len(tf[-1]["transforms"]) == 30  # level → world (the slope) and the 29 link frames
     gui = subprocess.run([sys.executable, "-m", "f3l_cli", "walk", "--engine", "mujoco", "--gui"],
                          capture_output=True, text=True, cwd=tmp_path, timeout=60)
     assert gui.returncode == 2 and "--gui is PyBullet's" in gui.stderr and "Traceback" not in gui.stderr
