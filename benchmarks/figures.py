@@ -1,7 +1,7 @@
 """The thesis' chapter-5 figures, each from one command; PNGs (and the data behind them, JSON)
 land in docs/figures/.
 
-    .venv/bin/python benchmarks/figures.py 5.13 [--workers 2]     # defaults' grid, ankle feedback off / on
+    .venv/bin/python benchmarks/figures.py 5.13 [--report GRID.json]  # defaults' grid, ankle feedback off / on
     .venv/bin/python benchmarks/figures.py 5.14                   # flat walk with / without direction feedback
     .venv/bin/python benchmarks/figures.py 5.15                   # turning with the direction feedback
     .venv/bin/python benchmarks/figures.py 5.16 --run RUN_DIR     # each step's learning curve
@@ -35,7 +35,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
-from f3l_cli.reports.plots import chains, cost_table  # noqa: E402
+from f3l_cli.reports.plots import cost_table, curve_figure  # noqa: E402
 
 OUT = ROOT / "docs" / "figures"
 GRID = np.round(np.linspace(-0.16, 0.16, 9), 6)
@@ -65,11 +65,26 @@ def _tables(path: Path, panels: list[tuple[str, np.ndarray, np.ndarray]], suptit
     plt.close(fig)
 
 
+def _report_cells(path: Path) -> dict[tuple[float, float], dict]:
+    """The cells of an `f3l evaluate` grid.json on the 9×9 grid, by (s_frontal, s_lateral)."""
+    report = json.loads(Path(path).read_text())
+    by = {(round(c["state"]["s_frontal"], 6), round(c["state"]["s_lateral"], 6)): c for c in report["cells"]}
+    missing = [(f, s) for f in GRID for s in GRID if (f, s) not in by]
+    if missing:
+        sys.exit(f"error: {path} is not a 9x9 grid over +-0.16 rad (no cell at {missing[0]})")
+    return by
+
+
 def fig_5_13(args) -> None:
-    jobs = [(ankle, float(f), float(s)) for ankle in (False, True) for f in GRID for s in GRID]
+    ankles = (False,) if args.report else (False, True)
+    jobs = [(ankle, float(f), float(s)) for ankle in ankles for f in GRID for s in GRID]
     with ProcessPoolExecutor(args.workers, mp_context=multiprocessing.get_context("forkserver")) as pool:
         cells = list(pool.map(_grid_cell, jobs))
     n = len(GRID) ** 2
+    if args.report:  # the defaults' cells of `f3l evaluate` are these very episodes, ankle feedbacks on
+        by = _report_cells(args.report)
+        cells += [{"s_frontal": float(f), "s_lateral": float(s), "cost": by[(f, s)]["default_thesis_cost"],
+                   "fell": bool(by[(f, s)]["default_fell"]), "from": str(args.report)} for f in GRID for s in GRID]
     data = {"off": cells[:n], "on": cells[n:]}
     (OUT / "fig5_13.json").write_text(json.dumps(data, indent=1))
     panels = []
@@ -145,40 +160,26 @@ def fig_5_15(args) -> None:
 
 
 def fig_5_16(args) -> None:
+    """The run's learning curves as `f3l evaluate` draws them (steps on the same test ranges share
+    a panel; a step that continues another starts where it ended)."""
     from f3l_cli.runs.export import run_policy
-    policy, plan, _ = run_policy(args.run)
-    curves, ranges = policy.source["curves"], policy.source["test_ranges"]
-    groups = chains(curves, ranges)
-    fig, axs = plt.subplots(1, len(groups), figsize=(5.2 * len(groups), 4), squeeze=False)
-    for ax, group in zip(axs[0], groups):
-        offset = 0
-        for sid in group:
-            pts = [p for p in curves[sid] if p[1] is not None]
-            x = np.array([p[0] for p in pts]) + offset
-            ax.plot(x, [p[1] for p in pts], marker="o", ms=3, label=f"step {sid}")
-            ax.axvline(offset, color="0.8", lw=0.8)
-            offset = x[-1] if len(x) else offset
-        names = sorted({u.primitive for sid in group for u in plan.step(sid).learn})
-        ax.set(title=", ".join(names), xlabel="rollouts", ylabel="mean test cost (training episode)")
-        ax.set_yscale("log")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.suptitle(f"Fig. 5.16: learning curves of {plan.name}")
-    fig.tight_layout()
-    fig.savefig(OUT / "fig5_16.png", dpi=100)
-    plt.close(fig)
+    policy, _, _ = run_policy(args.run)
+    after = {sid: s.get("after", []) for sid, s in policy.source["resolved"]["steps"].items()}
+    curve_figure(OUT / "fig5_16.png", policy.source["curves"], policy.source["test_ranges"], after=after,
+                 states=policy.states)
+    (OUT / "fig5_16.json").write_text(json.dumps({"run": str(args.run), "curves": policy.source["curves"]}))
 
 
 def fig_5_17(args) -> None:
-    report = json.loads(Path(args.report).read_text())
-    by = {(round(c["state"]["s_frontal"], 6), round(c["state"]["s_lateral"], 6)): c for c in report["cells"]}
+    by = _report_cells(args.report)
+    structure = json.loads(Path(args.report).read_text()).get("structure")
     panels = []
     for key, fell_key, label in (("default_thesis_cost", "default_fell", "before learning (defaults)"),
                                  ("thesis_cost", "fell", "after learning")):
         v = np.array([[by[(f, s)][key] for s in GRID] for f in GRID])
         fell = np.array([[bool(by[(f, s)][fell_key]) for s in GRID] for f in GRID])
         panels.append((f"{label}: mean {v.mean():.3f}, falls {int(fell.sum())}", v, fell))
-    _tables(OUT / "fig5_17.png", panels, f"Fig. 5.17: {report.get('structure')} — 67 s fade + 33 s hold per cell")
+    _tables(OUT / "fig5_17.png", panels, f"Fig. 5.17: {structure} — 67 s fade + 33 s hold per cell")
 
 
 def fig_5_18(args) -> None:
@@ -222,7 +223,8 @@ def main() -> None:
     ap.add_argument("figure", choices=["5.13", "5.14", "5.15", "5.16", "5.17", "5.18"])
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--run", type=Path, help="5.16: a completed run directory")
-    ap.add_argument("--report", type=Path, help="5.17: grid.json of `f3l evaluate` on the 9×9 grid")
+    ap.add_argument("--report", type=Path, help="5.17: grid.json of `f3l evaluate` on the 9×9 grid; 5.13: its "
+                    "defaults' cells stand for the ankle-on panel instead of rerunning them")
     ap.add_argument("--policy", type=Path, help="5.18: a policy file or run directory")
     ap.add_argument("--defaults", dest="use_policy", action="store_false", help="5.18: the defaults instead")
     args = ap.parse_args()

@@ -145,7 +145,7 @@ def curve_figure(path: Path, curves: dict[str, list], ranges: dict[str, list] | 
             ax.plot(x, [p[1] for p in pts], marker=".", label=f"step {sid}" + (f" (from {offset})" if offset else ""))
             if offset:
                 ax.axvline(offset, color="0.8", lw=0.8)
-        ax.set(xlabel="rollouts of the step (a step that continues another starts where it ended)",
+        ax.set(xlabel="rollouts (a continuing step starts where its source ended)",
                ylabel="mean test cost (no unit)")
         if panel and ranges and states and panel[0][0] in ranges:
             ax.set_title(_tested_on(ranges[panel[0][0]], states, units), fontsize=8)
