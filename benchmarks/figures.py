@@ -171,8 +171,13 @@ def fig_5_16(args) -> None:
 
 
 def fig_5_17(args) -> None:
+    from f3l_cli.reports.evaluate import summarize
     by = _report_cells(args.report)
-    structure = json.loads(Path(args.report).read_text()).get("structure")
+    report = json.loads(Path(args.report).read_text())
+    structure = report.get("structure")
+    summary = summarize(report["cells"])
+    (OUT / "fig5_17.json").write_text(json.dumps({"report": str(args.report), "summary": summary}, indent=1))
+    print(json.dumps(summary, indent=1))
     panels = []
     for key, fell_key, label in (("default_thesis_cost", "default_fell", "before learning (defaults)"),
                                  ("thesis_cost", "fell", "after learning")):

@@ -322,6 +322,8 @@ def summarize(cells: list[dict]) -> dict:
     if both and "thesis_cost" in both[0]:
         out["mean_thesis_cost"] = float(np.mean([c["thesis_cost"] for c in both]))
         out["default_mean_thesis_cost"] = float(np.mean([c["default_thesis_cost"] for c in both]))
+        out["thesis_cells_worse"] = sum(c["thesis_cost"] > c["default_thesis_cost"] + TOLERANCE for c in both)
+        out["thesis_cells_better"] = sum(c["thesis_cost"] < c["default_thesis_cost"] - TOLERANCE for c in both)
     return out
 
 

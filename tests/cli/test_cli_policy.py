@@ -119,3 +119,18 @@ def test_walk_with_a_policy_runs_its_parameters_at_the_slopes(finished, tmp_path
     assert out["policy"] == str(tmp_path / "p.npz") and out["adapt"] is False
     bad = f3l("walk", "--adapt", "--duration", "1", cwd=work, check=False)
     assert bad.returncode != 0 and "--adapt needs --policy" in bad.stderr
+
+
+def test_the_summary_counts_cells_worse_by_each_cost_and_falls():
+    from f3l_cli.reports.evaluate import TOLERANCE, summarize
+    cell = lambda c, d, t, dt, fell=False, dfell=False: {  # noqa: E731
+        "cost": c, "default_cost": d, "thesis_cost": t, "default_thesis_cost": dt, "fell": fell, "default_fell": dfell}
+    cells = [cell(0.1, 0.3, 0.1, 0.3),                        # better by both costs
+             cell(2.2, 0.9, 0.2, 0.9, fell=True),             # worse by the penalized cost, better by the thesis'
+             cell(0.2, 0.2 - TOLERANCE / 2, 0.2, 0.1),        # within the tolerance; worse by the thesis'
+             cell(0.1, 2.5, 0.1, 0.5, dfell=True)]
+    s = summarize(cells)
+    assert (s["cells_worse"], s["cells_better"]) == (1, 2)
+    assert (s["thesis_cells_worse"], s["thesis_cells_better"]) == (1, 3)
+    assert (s["falls"], s["default_falls"]) == (1, 1)
+    assert s["mean_thesis_cost"] == pytest.approx(0.15) and s["default_mean_thesis_cost"] == pytest.approx(0.45)
