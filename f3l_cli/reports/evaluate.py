@@ -151,10 +151,11 @@ def evaluate(path: str | Path, *, step: str | None = None, grid: list[str] = (),
     finally:
         executor.close()
     n = len(states)
+    absolute = policy.defaults + offsets  # what the episodes ran (a one-state query can differ in the last bits)
     cells = []
     for j, s in enumerate(states):
         cell = {"state": {name: float(v) for name, v in zip(policy.states, s)},
-                "parameters": dict(zip(policy.parameters, policy.absolute(s[None, :])[0].tolist()))}
+                "parameters": dict(zip(policy.parameters, absolute[j].tolist()))}
         episodes = [_episode(outcomes[2 * r * n + j], outcomes[(2 * r + 1) * n + j]) for r in range(repeats)]
         if repeats == 1:
             cell.update(episodes[0])

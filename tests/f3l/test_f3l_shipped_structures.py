@@ -27,3 +27,14 @@ def test_robot_structures_follow_figs_5_9_to_5_12(name):
     assert {n for n, _ in plan.step("6.1").fixed} == {"frontalA", "frontalB", "lateralA", "lateralB", "omniA", "omniB"}
     assert len({p for p, _ in plan.result}) == 8
     assert plan.step("1").ranges[1] == (0.0, 0.0) and plan.step("3").ranges[0] == (0.0, 0.0)
+
+
+def test_the_shipped_policy_was_learned_by_the_shipped_quick_structure():
+    """The committed policy is regenerated whenever its structure changes (docs/darwin_learning.md
+    section 6 has the command): it must carry the structure's current text and all 8 primitives."""
+    from f3l_cli.f3l.policy import Policy
+    root = Path(__file__).parents[2]
+    policy = Policy.load(root / "learning_structures" / "policies" / "darwin_slopes_quick.npz")
+    assert policy.performer == "darwin_slopes" and policy.states == ("s_frontal", "s_lateral")
+    assert policy.source["structure"] == (root / "learning_structures" / "darwin_slopes_quick.yaml").read_text()
+    assert len(policy.source["fingerprints"]) == 8 and policy.source["overrides"] == []
