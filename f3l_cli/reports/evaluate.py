@@ -25,7 +25,6 @@ import csv
 import hashlib
 import itertools
 import math
-import os
 import shutil
 import sys
 from concurrent.futures import FIRST_COMPLETED, wait
@@ -42,7 +41,7 @@ from f3l_cli.f3l.structure import MAX_GRID_CELLS, grid_axis
 from f3l_cli.reports import plots
 from f3l_cli.runs.export import open_policy
 from f3l_cli.runs.progress import EpisodeProgress
-from f3l_cli.runs.rundir import utc_now, write_json
+from f3l_cli.runs.rundir import swap_in, utc_now, write_json
 
 DEFAULT_POINTS = 9
 TOLERANCE = 0.05  # a cell is counted as worse than the defaults when its cost exceeds theirs by more
@@ -240,13 +239,7 @@ def _write(folder: Path, report: dict, policy: Policy, axes: list, repeats: int)
         plots.html_report(tmp / "report.html", report, [tmp / "heatmap.png", tmp / "curves.png"])
         if folder.exists():
             print(f"replacing the report in {folder}", file=sys.stderr)
-            stale = folder.with_name(folder.name + ".old")
-            shutil.rmtree(stale, ignore_errors=True)
-            os.replace(folder, stale)
-            os.replace(tmp, folder)
-            shutil.rmtree(stale)
-        else:
-            os.replace(tmp, folder)
+        swap_in(tmp, folder)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise

@@ -250,14 +250,7 @@ class RunDir:
             prim.save(tmp / f"{name}.npz")
         summary = {**summary, "primitives": {n: p.fingerprint() for n, p in primitives.items()}}
         write_json(tmp / "step.json", summary)
-        if final.exists():
-            stale = self.step_dir(step_id) / "result.stale"
-            shutil.rmtree(stale, ignore_errors=True)
-            os.replace(final, stale)
-            os.replace(tmp, final)
-            shutil.rmtree(stale)
-        else:
-            os.replace(tmp, final)
+        swap_in(tmp, final)
         _fsync_dir(final.parent)
 
     def step_summary(self, step_id: str) -> dict:
@@ -299,6 +292,19 @@ class RunDir:
             except (RunDirError, KeyError, TypeError, ValueError):
                 continue
         return out
+
+
+def swap_in(tmp: Path, final: Path) -> None:
+    """Put the finished folder TMP in FINAL's place; an earlier FINAL is moved aside first and
+    deleted only once TMP stands, so at every moment one whole version exists."""
+    if final.exists():
+        stale = final.with_name(final.name + ".stale")
+        shutil.rmtree(stale, ignore_errors=True)
+        os.replace(final, stale)
+        os.replace(tmp, final)
+        shutil.rmtree(stale)
+    else:
+        os.replace(tmp, final)
 
 
 def _fsync_dir(path: Path) -> None:

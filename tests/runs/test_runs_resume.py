@@ -109,8 +109,10 @@ def test_repeated_kills_at_random_moments(reference, tmp_path):
     run_dir = tmp_path / "run"
     rc, _ = _interrupt(run_dir, signal.SIGKILL, "start", rng.uniform(0.2, 1.5))
     kills = int(rc == -9)
-    while rc != 0:
-        rc, err = _interrupt(run_dir, signal.SIGKILL, "start", rng.uniform(0.3, 1.2), resume=True)
+    attempt = 0
+    while rc != 0:  # each try waits a little longer, so a slow (loaded) start still gets somewhere
+        attempt += 1
+        rc, err = _interrupt(run_dir, signal.SIGKILL, "start", rng.uniform(0.3, 1.2) + 0.2 * attempt, resume=True)
         assert rc in (0, -9), err
         kills += rc == -9
     assert kills >= 2
