@@ -90,7 +90,29 @@ def _columns(width: int) -> list:
                        table_column=fixed)]
 
 
-class StepProgress:
+class _Reporter:
+    """A rich bar (drawn on a terminal only) and a line due every ``F3L_PROGRESS_EVERY`` seconds:
+    what the run's and the evaluation's progress share. Subclasses set ``_bar``."""
+
+    _bar: Progress
+
+    def __enter__(self):
+        self._bar.start()
+        return self
+
+    def __exit__(self, *exc):
+        self._bar.stop()
+
+    def _due(self) -> bool:
+        """True once every report interval (the first time one interval after the start)."""
+        now = time.perf_counter()
+        if now - self._last < self._every:
+            return False
+        self._last = now
+        return True
+
+
+class StepProgress(_Reporter):
     def __init__(self, enabled: bool | None = None, *, log: ConsoleLog | None = None,
                  console: Console | None = None):
         self.console = console or Console(stderr=True)
@@ -101,15 +123,8 @@ class StepProgress:
         self._tasks: dict[str, int] = {}
         self._t0: dict[str, tuple[float, int]] = {}
         self._started = time.perf_counter()
-        self._last_report = self._started
+        self._last = self._started
         self._every = report_every()
-
-    def __enter__(self):
-        self._bar.start()
-        return self
-
-    def __exit__(self, *exc):
-        self._bar.stop()
 
     def add(self, step, run) -> None:
         learn = "+".join(u.primitive for u in step.learn)
@@ -137,8 +152,7 @@ class StepProgress:
         eta = _duration(left / rate) if rate > 0 else "unknown"
         line = f"run: {evaluated} rollouts in {_duration(elapsed)} ({rate:.2f}/s); ~{left:.0f} to go, ETA {eta}"
         self._bar.footer = line
-        if time.perf_counter() - self._last_report >= self._every:
-            self._last_report = time.perf_counter()
+        if self._due():
             for text in [self._step_line(t) for t in self._bar.tasks if not t.finished] + [line]:
                 self.log.keep(text) if self.live else self.log.say(text)
         return line
@@ -164,7 +178,7 @@ class StepProgress:
             self.log.say(line)
 
 
-class EpisodeProgress:
+class EpisodeProgress(_Reporter):
     """``f3l evaluate``'s episodes: a bar on the terminal, a line every ``F3L_PROGRESS_EVERY``
     seconds off it."""
 
@@ -179,19 +193,10 @@ class EpisodeProgress:
         self._started = self._last = time.perf_counter()
         self._every = report_every()
 
-    def __enter__(self):
-        self._bar.start()
-        return self
-
-    def __exit__(self, *exc):
-        self._bar.stop()
-
     def advance(self, n: int = 1) -> None:
         self.done += n
         self._bar.update(self._task, completed=self.done)
-        now = time.perf_counter()
-        if not self.live and now - self._last >= self._every:
-            self._last = now
+        if not self.live and self._due():
             print(self.line(), file=self.console.file, flush=True)
 
     def line(self) -> str:

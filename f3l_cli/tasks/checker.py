@@ -64,6 +64,7 @@ def check_task(performer: str, options: dict, search_path: tuple[str, ...] = (),
 
 
 def _pickling(ref: TaskRef, task) -> Check:
+    # pickle only as the process pool's transport does, in memory: nothing is stored or read back
     for what, obj in (("its options", ref), ("the task", task)):
         try:
             pickle.loads(pickle.dumps(obj))
