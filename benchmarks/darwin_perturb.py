@@ -64,7 +64,7 @@ def base_parameters(policy: Path | None, state: tuple[float, float]) -> dict[str
     """The defaults, or what a policy file (`f3l export`) gives at the state."""
     if policy is None:
         return {name: DEFAULTS[name] for name in GAIT_PARAMETERS}
-    from f3l_cli.policy import Policy
+    from f3l_cli.f3l.policy import Policy
     return Policy.load(policy).parameters_at({"s_frontal": state[0], "s_lateral": state[1]})
 
 

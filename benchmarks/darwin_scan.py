@@ -9,6 +9,13 @@ normalized cost, F and the fall time when it fell, and the final heading.
     .venv/bin/python benchmarks/darwin_scan.py --state=-0.12,0 --episode 10+20 \\
         --grid O_hPitch=-25,-35 --grid O_aPitch=20,30
 
+With ``--policy POLICY`` the base at each state is what the policy gives there, and
+``--scale NAME,NAME=f1,f2,...`` multiplies the policy's offsets from the defaults for the named
+parameters by each factor (how much of a primitive's change a slope wants):
+
+    .venv/bin/python benchmarks/darwin_scan.py --policy learning_structures/policies/darwin_slopes_quick.npz \\
+        --state=-0.12,0.08 --episode 33.5+16.5 --scale O_hPitch,O_kPitch,O_aPitch=0,0.5,1
+
 Writes runs/bench/darwin_scan.json (or --out).
 """
 
@@ -28,7 +35,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from benchmarks.darwin_perturb import parse_episode, walk  # noqa: E402
+from benchmarks.darwin_perturb import base_parameters, parse_episode, walk  # noqa: E402
 from f3l_cli.sim.defaults import DEFAULTS, GAIT_PARAMETERS  # noqa: E402
 
 
@@ -42,25 +49,54 @@ def parse_values(items: list[str]) -> dict[str, list[float]]:
     return out
 
 
+def parse_scale(items: list[str]) -> tuple[list[str], list[float]]:
+    """``NAME,NAME=f1,f2`` (one --scale at most): the parameters and the factors."""
+    if not items:
+        return [], []
+    if len(items) > 1:
+        raise SystemExit("give --scale once")
+    names, _, factors = items[0].partition("=")
+    names = names.split(",")
+    unknown = [n for n in names if n not in DEFAULTS]
+    if unknown or not factors:
+        raise SystemExit(f"--scale wants NAME,NAME=f1,f2,...; unknown parameters: {unknown}")
+    return names, [float(v) for v in factors.split(",")]
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--state", action="append", required=True, help="s_frontal,s_lateral (repeatable)")
     ap.add_argument("--episode", action="append", default=None, help="FADE+HOLD seconds (repeatable)")
     ap.add_argument("--grid", action="append", default=[], help="NAME=v1,v2,... (absolute values)")
     ap.add_argument("--base", action="append", default=[], help="NAME=VALUE held for every combination")
+    ap.add_argument("--policy", type=Path, default=None, help="the base at each state is this policy's")
+    ap.add_argument("--scale", action="append", default=[], help="NAME,NAME=f1,f2,... (needs --policy)")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", type=Path, default=ROOT / "runs" / "bench" / "darwin_scan.json")
     args = ap.parse_args()
     states = [tuple(float(v) for v in s.split(",")) for s in args.state]
     episodes = [parse_episode(e) for e in (args.episode or ["67+33"])]
     grid = parse_values(args.grid)
-    base = {name: DEFAULTS[name] for name in GAIT_PARAMETERS}
-    base.update({k: v[0] for k, v in parse_values(args.base).items()})
+    scaled, factors = parse_scale(args.scale)
+    if scaled and args.policy is None:
+        raise SystemExit("--scale needs --policy")
+    fixed = {k: v[0] for k, v in parse_values(args.base).items()}
+    bases = {s: {**base_parameters(args.policy, s), **fixed} for s in states}
+    base = bases[states[0]] if args.policy is None else {"policy": str(args.policy), **fixed}
+    if scaled:
+        grid["scale"] = factors
     combos = [dict(zip(grid, values)) for values in itertools.product(*grid.values())] or [{}]
+
+    def parameters(combo: dict, state: tuple) -> dict:
+        out = {**bases[state], **{k: v for k, v in combo.items() if k != "scale"}}
+        for name in scaled:
+            out[name] = DEFAULTS[name] + combo["scale"] * (bases[state][name] - DEFAULTS[name])
+        return out
+
     jobs = [(c, s, e) for c in range(len(combos)) for s in states for e in episodes]
     t0 = time.perf_counter()
     with ProcessPoolExecutor(args.workers, mp_context=multiprocessing.get_context("forkserver")) as pool:
-        results = list(pool.map(walk, [(e[0], e[1], s, {**base, **combos[c]}) for c, s, e in jobs]))
+        results = list(pool.map(walk, [(e[0], e[1], s, parameters(combos[c], s)) for c, s, e in jobs]))
     wall = time.perf_counter() - t0
     rows = [{"combination": combos[c], "state": list(s), "episode": f"{e[0]:g}+{e[1]:g}", **r}
             for (c, s, e), r in zip(jobs, results)]
