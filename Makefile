@@ -11,11 +11,16 @@ $(VENV)/.installed: pyproject.toml
 	$(VENV)/bin/python -m pip install -q -e '.[dev,ray]'
 	touch $@
 
-.PHONY: setup test demo bench
+.PHONY: setup test lint demo bench
 setup: $(VENV)/.installed
 
 test: $(VENV)/.installed
 	$(VENV)/bin/python -m pytest -q
+
+# ruff (style, imports, likely bugs) and mypy (types) at the settings in pyproject.toml
+lint: $(VENV)/.installed
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/mypy
 
 demo: $(VENV)/.installed
 	scripts/demo.sh

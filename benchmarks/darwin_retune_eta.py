@@ -35,7 +35,7 @@ def main() -> int:
             front_back = []
             r = episode.run(episode.EpisodeConfig(s_frontal=sf, s_lateral=sl, fade_s=20.0, hold_s=10.0,
                                                   params=params, switches=switches),
-                            on_step=lambda s: front_back.append(s.pads.front_minus_back()))
+                            on_step=lambda s, fb=front_back: fb.append(s.pads.front_minus_back()))
             row["cells"].append({"s_frontal": sf, "s_lateral": sl, "cost": r.cost, "fell": r.fell,
                                  "fall_time": r.fall_time})
             if (sf, sl) == (0.0, 0.0):

@@ -36,7 +36,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from benchmarks.darwin_perturb import base_parameters, parse_episode, walk  # noqa: E402
-from f3l_cli.sim.defaults import DEFAULTS, GAIT_PARAMETERS  # noqa: E402
+from f3l_cli.sim.defaults import DEFAULTS  # noqa: E402
 
 
 def parse_values(items: list[str]) -> dict[str, list[float]]:
@@ -105,7 +105,7 @@ def main() -> None:
     cols = [(s, f"{e[0]:g}+{e[1]:g}") for s in states for e in episodes]
     print("| " + " | ".join(grid) + " | " + " | ".join(f"({s[0]:+.2f}, {s[1]:+.2f}) {e}" for s, e in cols) + " |")
     print("|" + "---|" * (len(grid) + len(cols)))
-    for c, combo in enumerate(combos):
+    for combo in combos:
         cells = []
         for s, e in cols:
             r = next(r for r in rows if r["combination"] == combo and tuple(r["state"]) == s and r["episode"] == e)

@@ -87,7 +87,7 @@ def main() -> None:
     print("| --- | --- | --- | --- | --- | --- |")
     for factor in args.factors:
         sel = [r for r in rows if r["factor"] == factor]
-        mean = lambda k: sum(r[k] for r in sel) / len(sel)  # noqa: E731
+        mean = lambda k, sel=sel: sum(r[k] for r in sel) / len(sel)  # noqa: E731
         wins = sum(r["structure_cost"] < r["flat_cost"] for r in sel)
         print(f"| {factor} | {mean('rollouts'):.0f} | {mean('structure_cost'):.4f} | {mean('flat_cost'):.4f} | "
               f"{mean('baseline_cost'):.4f} | {wins}/{len(sel)} seeds |")

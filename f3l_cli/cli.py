@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib
+import logging
 import sys
 from typing import Optional
 
@@ -34,27 +35,38 @@ def _version(value: bool) -> None:
         raise typer.Exit()
 
 
+_SESSION = {"verbose": False}  # set by the root option, read when an error reaches main()
+
+
 @app.callback()
 def _root(version: Optional[bool] = typer.Option(None, "--version", callback=_version, is_eager=True,
-                                                  help="Print the version and exit.")) -> None:
-    """Structured robot motion learning with CrKR++ and the F3L framework (add --verbose to any
-    command for a traceback on errors)."""
+                                                  help="Print the version and exit."),
+          verbose: bool = typer.Option(False, "--verbose",
+                                       help="Show tracebacks on errors and debug messages "
+                                            "(before the command: f3l --verbose run ...).")) -> None:
+    """Structured robot motion learning with CrKR++ and the F3L framework."""
+    _SESSION["verbose"] = verbose
+    logging.getLogger("f3l_cli").setLevel(logging.DEBUG if verbose else logging.INFO)
 
 
 def main() -> None:
-    """Entry point: user errors become one line on stderr and a non-zero exit, no traceback."""
-    verbose = "--verbose" in sys.argv
-    if verbose:
-        sys.argv.remove("--verbose")
+    """Entry point: user errors become one line on stderr and a non-zero exit, no traceback.
+    The library's messages (logging, logger "f3l_cli") go to stderr as plain lines."""
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("%(message)s"))
+    logger = logging.getLogger("f3l_cli")
+    logger.addHandler(handler)
+    logger.setLevel(logging.INFO)
+    logger.propagate = False
     try:
         app()  # standalone: Typer handles usage errors (exit 2) and Ctrl-C (exit 130) itself
     except F3lError as exc:
-        if verbose:
+        if _SESSION["verbose"]:
             raise
         typer.echo(f"error: {exc}", err=True)
         sys.exit(exc.exit_code)
     except OSError as exc:  # a path that cannot be read or written, a full disk: the user's to fix
-        if verbose:
+        if _SESSION["verbose"]:
             raise
         where = f": {exc.filename}" if exc.filename else ""
         typer.echo(f"error: {exc.strerror or exc}{where}", err=True)

@@ -33,6 +33,11 @@ class RunDirError(F3lError):
     """A run directory is missing, busy, incompatible or damaged."""
 
 
+class StoredFileError(F3lError):
+    """A stored file (unit state, primitive, checkpoint, policy) is missing, damaged, or of a
+    format or version this f3l does not read."""
+
+
 class RecordingError(F3lError):
     """An MCAP recording is truncated, foreign, or of an incompatible version."""
 

@@ -23,9 +23,8 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 import yaml
-from scipy.spatial.transform import Rotation
-
 from make_urdf import FACTS, HERE, UPPER_BODY, pad_layout, upper_body_rotation
+from scipy.spatial.transform import Rotation
 
 # Each setting below was varied alone on the committed model, against the walking checks
 # (benchmarks/darwin_checks.py --engine mujoco; docs/darwin.md has the table).

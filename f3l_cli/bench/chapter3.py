@@ -24,7 +24,6 @@ from f3l_cli.bench.protocol import Problem, grid_2d
 from f3l_cli.bench.protocol import run_benchmark as run_problem
 from f3l_cli.tasks.chapter3 import ArtificialLandscape, Bivariate, TriangularWave
 
-
 PROBLEMS: dict[str, Problem] = {
     # Large costs (1e2..1e6): a tiny λ lets low-cost samples pull the policy; wide kernel.
     "landscape": Problem(

@@ -36,7 +36,8 @@ def plot_curves(report: dict, path: Path) -> Path:
         data = [[r["curve"][i][1] for r in runs] for i in range(len(xs))]
         step = max(1, len(xs) // 16)  # at most ~16 boxes a panel stay readable
         idx = list(range(0, len(xs), step))
-        ax.boxplot([data[i] for i in idx], positions=[xs[i] for i in idx], widths=0.6 * step * (xs[1] - xs[0]) if len(xs) > 1 else 1,
+        width = 0.6 * step * (xs[1] - xs[0]) if len(xs) > 1 else 1
+        ax.boxplot([data[i] for i in idx], positions=[xs[i] for i in idx], widths=width,
                    manage_ticks=False, showfliers=True, flierprops={"markersize": 3})
         ax.set_yscale("log")
         ax.set_title(_title(name))

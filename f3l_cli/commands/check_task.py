@@ -14,7 +14,8 @@ from f3l_cli.errors import TaskError
 
 def check_task(task: str = typer.Argument(..., help="A built-in task name or 'package.module:Class' "
                                           "(modules in the current folder are found)."),
-               option: List[str] = typer.Option([], "--option", metavar="KEY=VALUE", help="Task option (YAML value), repeatable."),
+               option: List[str] = typer.Option([], "--option", metavar="KEY=VALUE",
+                                                help="Task option (YAML value), repeatable."),
                ) -> None:
     """Check a task: protocol attributes, options, pickling, cost finite and > 0 on a few states,
     the same cost for the same rng seed (or the same call), time per rollout."""

@@ -1,4 +1,4 @@
-"""`f3l run / resume / evaluate / inspect / validate / graph`: learning structures from YAML.
+"""`f3l run / resume / evaluate / inspect / validate / graph / structures`: learning structures from YAML.
 
 Results other tools read (paths, JSON) go to stdout; progress, logs and errors to stderr.
 """
@@ -24,24 +24,27 @@ WORKERS_HELP = ("Rollouts in parallel: local worker processes, or Ray actors (de
 EXECUTOR_HELP = ("'local' (this process, or a process pool with --workers) or 'ray' (the optional extra: "
                  "pip install -e '.[ray]').")
 ADDRESS_HELP = "With --executor ray: an existing cluster ('auto', or HOST:PORT); default: start a local Ray."
+STRUCTURE_HELP = "A YAML learning structure, or a shipped one's name (f3l structures lists them)."
 
 
-def run(structure: Path = typer.Argument(..., help="The YAML learning structure."),
+def run(structure: Path = typer.Argument(..., help=STRUCTURE_HELP),
         out: Optional[Path] = typer.Option(None, "--out", help="Parent folder for a new run directory (default runs/)."),
         run_dir: Optional[Path] = typer.Option(None, "--run-dir", help="Exact run directory (new or empty)."),
         seed: Optional[int] = typer.Option(None, "--seed", help="Root seed (overrides the structure's)."),
         workers: Optional[int] = typer.Option(None, "--workers", min=1, help=WORKERS_HELP),
         executor: str = typer.Option("local", "--executor", help=EXECUTOR_HELP),
         address: Optional[str] = typer.Option(None, "--address", help=ADDRESS_HELP),
-        set_: List[str] = typer.Option([], "--set", metavar="KEY=VALUE", help="Override a key: dotted.key=value (value is YAML; repeatable)."),
+        set_: List[str] = typer.Option([], "--set", metavar="KEY=VALUE",
+                                       help="Override a key: dotted.key=value (value is YAML; repeatable)."),
         ) -> None:
     """Validate, compile and run every step, checkpointing and recording; prints the run directory."""
     from f3l_cli.runs.session import start
+    from f3l_cli.runs.shipped import resolve
     _check_executor(executor, address)
     if out is not None and run_dir is not None:
         raise StructureError("give --out or --run-dir, not both")
-    rd = start(structure, out=out, run_dir=run_dir, seed=seed, workers=workers, overrides=set_, argv=_argv(),
-               executor=executor, address=address)
+    rd = start(resolve(structure), out=out, run_dir=run_dir, seed=seed, workers=workers, overrides=set_,
+               argv=_argv(), executor=executor, address=address)
     typer.echo(str(rd.path))
 
 
@@ -70,11 +73,14 @@ def _check_executor(executor: str, address: str | None) -> None:
             check_address(address)
 
 
-def validate(structure: Path = typer.Argument(..., help="The YAML learning structure."),
-             set_: List[str] = typer.Option([], "--set", metavar="KEY=VALUE", help="Override a key: dotted.key=value (repeatable)."),
+def validate(structure: Path = typer.Argument(..., help=STRUCTURE_HELP),
+             set_: List[str] = typer.Option([], "--set", metavar="KEY=VALUE",
+                                            help="Override a key: dotted.key=value (repeatable)."),
              resolved: bool = typer.Option(False, "--resolved", help="Print the resolved structure as JSON.")) -> None:
     """Check a structure (keys, names, DAG, ranges, settings); exit 0 if it can run."""
-    from f3l_cli.f3l.structure import compile_file
+    from f3l_cli.f3l.compiler import compile_file
+    from f3l_cli.runs.shipped import resolve
+    structure = resolve(structure)
     plan = compile_file(structure, set_)
     if resolved:
         typer.echo(json.dumps(plan.resolved(), indent=2, default=str))
@@ -83,15 +89,27 @@ def validate(structure: Path = typer.Argument(..., help="The YAML learning struc
                    f"task {plan.performer}, {len(plan.states)} states -> {len(plan.parameters)} parameters)")
 
 
-def graph(structure: Path = typer.Argument(..., help="The YAML learning structure."),
+def graph(structure: Path = typer.Argument(..., help=STRUCTURE_HELP),
           format: str = typer.Option("text", "--format", help="text, mermaid or dot.")) -> None:
     """Show the structure's DAG of steps."""
     from f3l_cli.f3l import graph as g
-    from f3l_cli.f3l.structure import compile_file
+    from f3l_cli.f3l.compiler import compile_file
+    from f3l_cli.runs.shipped import resolve
     render = {"text": g.text, "mermaid": g.mermaid, "dot": g.dot}.get(format)
     if render is None:
         raise StructureError(f"--format must be text, mermaid or dot, got {format!r}")
-    typer.echo(render(compile_file(structure)))
+    typer.echo(render(compile_file(resolve(structure))))
+
+
+def structures() -> None:
+    """List the shipped learning structures. Their names work wherever a structure file does
+    (f3l run, validate, graph)."""
+    from f3l_cli.runs.shipped import description
+    from f3l_cli.runs.shipped import structures as shipped
+    found = shipped()
+    width = max(map(len, found))
+    for name, path in found.items():
+        typer.echo(f"{name:<{width}}  {description(path)}")
 
 
 def inspect(run_dir: Path = typer.Argument(..., help="A run directory, or a recording (.mcap: a walk's or a run's)."),
@@ -117,12 +135,15 @@ def inspect(run_dir: Path = typer.Argument(..., help="A run directory, or a reco
 
 
 def evaluate(source: Path = typer.Argument(..., help="A run directory, or a policy file from `f3l export`."),
-             step: Optional[str] = typer.Option(None, "--step", help="Evaluate this step's mix (run directories; default: the final policy)."),
+             step: Optional[str] = typer.Option(None, "--step",
+                                                help="Evaluate this step's mix (run directories; default: the final policy)."),
              grid: List[str] = typer.Option([], "--grid", metavar="VAR=LO:HI:N", help="An axis of the grid (repeat for 2-D)."),
-             option: List[str] = typer.Option([], "--option", metavar="KEY=VALUE", help="Task option (YAML value) for the evaluation, e.g. hold_s=33."),
+             option: List[str] = typer.Option([], "--option", metavar="KEY=VALUE",
+                                              help="Task option (YAML value) for the evaluation, e.g. hold_s=33."),
              json_path: Optional[Path] = typer.Option(None, "--json", help="Also write the JSON here."),
              workers: int = typer.Option(1, "--workers", min=1, help="Local worker processes for grid cells."),
-             out: Optional[Path] = typer.Option(None, "--out", help="Report folder (default RUN/reports/NAME, or reports/POLICY)."),
+             out: Optional[Path] = typer.Option(None, "--out",
+                                                help="Report folder (default RUN/reports/NAME, or reports/POLICY)."),
              repeats: int = typer.Option(1, "--repeats", min=1, help="Episodes per cell, each with its own noise "
                                          "(tasks that take rng); the report gives their mean and spread."),
              ) -> None:
@@ -147,5 +168,5 @@ def export(run_dir: Path = typer.Argument(..., help="A completed run directory."
 
 
 def register(app: typer.Typer) -> None:
-    for fn in (run, resume, evaluate, export, inspect, validate, graph):
+    for fn in (run, resume, evaluate, export, inspect, validate, graph, structures):
         app.command(fn.__name__)(fn)

@@ -18,30 +18,40 @@ from typing import Optional
 import typer
 
 from f3l_cli.errors import InputError, Interrupted
+from f3l_cli.sim.episode_config import described, named_as
 
 COST_NOTE = ("cost: the thesis' C_final (section 5.3.3), defined on its 100 s episode: the shorter the episode, "
              "the higher the cost of the same walk; normalized_cost: the same with the rewards scaled to 100 s, "
              "comparable across episode lengths (equal to cost on a 100 s episode)")
 
 
-def _parse_params(items: list[str]) -> dict[str, float]:
-    from f3l_cli.sim.defaults import DEFAULTS
+#: the flag that sets each episode setting (EpisodeConfig) as given: `_option` builds it from the
+#: setting's default and help (all but --param, NAME=VALUE items), and a refused setting is
+#: reported under it
+FLAGS = {"s_frontal": "--s-frontal", "s_lateral": "--s-lateral", "duration_s": "--duration", "fade_s": "--fade",
+         "hold_s": "--hold", "engine": "--engine", "physics_hz": "--physics-hz",
+         "solver_iterations": "--solver-iterations", "noise.servo_rad": "--servo-noise",
+         "noise.imu_rad": "--imu-noise", "noise.seed": "--noise-seed", "gui": "--gui", "params": "--param"}
 
+
+def _option(setting: str, more: str = ""):
+    """The Typer option of an episode setting: its flag, and the setting's default and description
+    (with `more` said after it)."""
+    default, help_text = described(setting)
+    return typer.Option(default, FLAGS[setting], help=f"{help_text} {more}".rstrip())
+
+
+def _parse_params(items: list[str]) -> dict[str, float]:
+    """NAME=VALUE items as numbers by name (the names and values are the episode's to check)."""
     out = {}
     for item in items:
         name, sep, value = item.partition("=")
-        name = name.strip()
         if not sep:
             raise InputError(f"--param {item!r}: expected NAME=VALUE")
-        if name not in DEFAULTS:
-            raise InputError(f"--param {name!r}: unknown parameter; known: {', '.join(DEFAULTS)}")
         try:
-            number = float(value)
+            out[name.strip()] = float(value)
         except ValueError:
             raise InputError(f"--param {item!r}: {value!r} is not a number") from None
-        if not math.isfinite(number):
-            raise InputError(f"--param {item!r}: the value must be finite")
-        out[name] = number
     return out
 
 
@@ -185,63 +195,58 @@ def plot_walk(walks: list, path: Path, *, title: str, pivot=None) -> None:
 
 
 def walk(
-    s_frontal: float = typer.Option(0.0, "--s-frontal", help="Frontal slope (rad); < 0 walks uphill."),
-    s_lateral: float = typer.Option(0.0, "--s-lateral", help="Lateral slope (rad); < 0: ground higher on the right."),
-    duration: Optional[float] = typer.Option(None, "--duration", help="Episode length (s); default fade + hold. The "
-                                             "thesis' cost assumes 100 s; the summary's normalized_cost compares "
-                                             "across lengths."),
-    fade: float = typer.Option(67.0, "--fade", help="Seconds over which slopes and parameters fade in."),
-    hold: float = typer.Option(33.0, "--hold", help="Seconds held at the targets after the fade."),
-    param: list[str] = typer.Option([], "--param", metavar="NAME=VALUE", help="Absolute target of a controller parameter (repeatable)."),
-    policy: Optional[Path] = typer.Option(None, "--policy", help="A policy file (`f3l export`) or a run directory: its parameters at the episode's slopes (--param still wins)."),
-    adapt: Optional[bool] = typer.Option(None, "--adapt/--no-adapt", help="With --policy: re-query it with the slopes the robot faces as it turns (default: on with --pivot)."),
-    compare: bool = typer.Option(False, "--compare", help="With --policy: also walk the defaults; one plot with both, their summary under 'defaults' in the JSON."),
-    no_direction_feedback: bool = typer.Option(False, "--no-direction-feedback"),
+    s_frontal: float = _option("s_frontal"),
+    s_lateral: float = _option("s_lateral"),
+    duration: Optional[float] = _option("duration_s", "The thesis' cost assumes 100 s; the summary's "
+                                        "normalized_cost compares across lengths."),
+    fade: float = _option("fade_s"),
+    hold: float = _option("hold_s"),
+    param: list[str] = typer.Option([], "--param", metavar="NAME=VALUE",
+                                    help="Absolute target of a controller parameter (repeatable)."),
+    policy: Optional[Path] = typer.Option(None, "--policy",
+                                          help="A policy file (`f3l export`) or a run directory: its parameters at the "
+                                               "episode's slopes (--param still wins)."),
+    adapt: Optional[bool] = typer.Option(None, "--adapt/--no-adapt",
+                                         help="With --policy: re-query it with the slopes the robot faces as it turns "
+                                              "(default: on with --pivot)."),
+    compare: bool = typer.Option(False, "--compare",
+                                 help="With --policy: also walk the defaults; one plot with both, their summary under "
+                                      "'defaults' in the JSON."),
+    no_direction_feedback: bool = typer.Option(False, "--no-direction-feedback", help="Switch off the direction feedback."),
     no_ankle_feedback: bool = typer.Option(False, "--no-ankle-feedback", help="Switch off ankle pitch and roll feedback."),
-    heading_goal: Optional[str] = typer.Option(None, "--heading-goal", help="Goal heading in degrees, or a schedule T:DEG,T:DEG,..."),
+    heading_goal: Optional[str] = typer.Option(None, "--heading-goal",
+                                               help="Goal heading in degrees, or a schedule T:DEG,T:DEG,..."),
     pivot: Optional[str] = typer.Option(None, "--pivot", help="X,Y: walk around this point, keeping it on the left (Fig. 5.18)."),
-    engine: str = typer.Option("pybullet", "--engine", help="Physics engine: pybullet or mujoco."),
-    physics_hz: float = typer.Option(500.0, "--physics-hz", help="Physics rate (Hz); a multiple of 125."),
-    solver_iterations: int = typer.Option(50, "--solver-iterations"),
+    engine: str = _option("engine"),
+    physics_hz: float = _option("physics_hz"),
+    solver_iterations: int = _option("solver_iterations"),
     full_body: bool = typer.Option(False, "--full-body", help="Servo the arms and head too (20 joints; slower)."),
-    servo_noise: float = typer.Option(0.0, "--servo-noise", help="Gaussian noise on each servo target (rad, std)."),
-    imu_noise: float = typer.Option(0.0, "--imu-noise", help="Gaussian noise on the IMU angles and yaw rate (rad, std)."),
-    noise_seed: int = typer.Option(0, "--noise-seed", help="Seed of the sensor and actuator noise."),
-    gui: bool = typer.Option(False, "--gui", help="Show PyBullet's window (needs a display); runs at real time."),
+    servo_noise: float = _option("noise.servo_rad"),
+    imu_noise: float = _option("noise.imu_rad"),
+    noise_seed: int = _option("noise.seed"),
+    gui: bool = _option("gui", "Runs at real time; PyBullet only."),
     record: Optional[Path] = typer.Option(None, "--record", help="Write MCAP telemetry (Foxglove) here."),
     plot: Optional[Path] = typer.Option(None, "--plot", help="Write the trajectory plot (PNG) here."),
     json_path: Optional[Path] = typer.Option(None, "--json", help="Write the summary JSON here (it also goes to stdout)."),
 ) -> None:
     """Walk one episode and report: fell, fall_time, distance_forward, heading error, cost (the thesis'
     and normalized), speed."""
+    from dataclasses import replace
+
     from f3l_cli.sim import episode
-    from f3l_cli.sim.cost import physics_substeps
     from f3l_cli.sim.feedback import FeedbackSwitches
     from f3l_cli.sim.model import URDF_FULL, URDF_RIGID_UPPER
-    from f3l_cli.sim.simulation import check_engine
 
-    for name, value in (("--s-frontal", s_frontal), ("--s-lateral", s_lateral)):
-        if not math.isfinite(value) or abs(value) >= 1.0:
-            raise InputError(f"{name} must be a slope in radians within ±1, got {value}")
-    for name, value in (("--fade", fade), ("--hold", hold)):
-        if not math.isfinite(value) or value < 0:
-            raise InputError(f"{name} must be ≥ 0 seconds, got {value}")
-    if duration is not None and (not math.isfinite(duration) or duration <= 0):
-        raise InputError(f"--duration must be > 0 seconds, got {duration}")
-    if (fade + hold if duration is None else duration) <= 0:
-        raise InputError("the episode is empty: give --duration or a positive --fade/--hold")
-    physics_substeps(physics_hz)
-    check_engine(engine)
-    if engine != "pybullet" and gui:
-        raise InputError("--gui is PyBullet's window; with --engine mujoco record telemetry (--record) instead")
+    with named_as(FLAGS):  # the settings' checks, before anything else
+        config = episode.EpisodeConfig(
+            s_frontal=s_frontal, s_lateral=s_lateral, fade_s=fade, hold_s=hold, duration_s=duration,
+            switches=FeedbackSwitches(ankle_pitch=not no_ankle_feedback, ankle_roll=not no_ankle_feedback,
+                                      direction=not no_direction_feedback),
+            physics_hz=physics_hz, solver_iterations=solver_iterations, rigid_upper=not full_body, gui=gui,
+            engine=engine, noise=episode.Noise(imu_rad=imu_noise, servo_rad=servo_noise, seed=noise_seed))
     if gui and not _has_display():
         raise InputError("--gui needs a display, and none is set (DISPLAY is empty); record telemetry with "
                          "--record and open it in Foxglove instead")
-    if solver_iterations < 1:
-        raise InputError("--solver-iterations must be ≥ 1")
-    for name, value in (("--servo-noise", servo_noise), ("--imu-noise", imu_noise)):
-        if not math.isfinite(value) or value < 0:
-            raise InputError(f"{name} must be a standard deviation ≥ 0 (rad), got {value}")
     if heading_goal is not None and pivot is not None:
         raise InputError("give --heading-goal or --pivot, not both")
     if plot is not None and plot.suffix.lower() not in (".png", ".pdf", ".svg"):
@@ -256,6 +261,8 @@ def walk(
     if compare and policy is None:
         raise InputError("--compare needs --policy (it walks the policy and the defaults)")
     explicit = _parse_params(param)
+    with named_as(FLAGS):  # --param's names and values, before a policy loads
+        config = replace(config, params=explicit)
     targets, adapt_fn = dict(explicit), None
     if policy is not None:
         targets, adapt_fn = _policy_targets(policy, s_frontal, s_lateral, explicit,
@@ -267,19 +274,12 @@ def walk(
     pivot_xy = _parse_pivot(pivot) if pivot is not None else None
     if pivot_xy is not None:
         goal_fn, goal_text = episode.around_pivot(pivot_xy), f"pivot {pivot}"
-    config = episode.EpisodeConfig(
-        s_frontal=s_frontal, s_lateral=s_lateral, fade_s=fade, hold_s=hold, duration_s=duration,
-        params=targets, adapt=adapt_fn,
-        switches=FeedbackSwitches(ankle_pitch=not no_ankle_feedback, ankle_roll=not no_ankle_feedback,
-                                  direction=not no_direction_feedback),
-        heading_goal=goal_fn, physics_hz=physics_hz, solver_iterations=solver_iterations,
-        rigid_upper=not full_body, gui=gui, engine=engine,
-        noise=episode.Noise(imu_rad=imu_noise, servo_rad=servo_noise, seed=noise_seed))
+    config = replace(config, params=targets, adapt=adapt_fn, heading_goal=goal_fn)
 
     recorder = None
     on_step = None
     if record is not None:
-        from f3l_cli.recording.telemetry import WalkRecorder
+        from f3l_cli.sim.telemetry import WalkRecorder
 
         recorder = WalkRecorder(record, urdf=URDF_FULL if full_body else URDF_RIGID_UPPER, settings={
             "s_frontal": s_frontal, "s_lateral": s_lateral, "fade_s": fade, "hold_s": hold,
@@ -298,7 +298,6 @@ def walk(
             recorder.result(summary)
         walks = [("policy" if policy else "walk", result)]
         if compare:
-            from dataclasses import replace
             typer.echo("walking the same episode with the defaults ...", err=True)
             defaults = episode.run(replace(config, params=dict(explicit), adapt=None))
             walks.append(("defaults", defaults))

@@ -5,12 +5,12 @@ The engine knows nothing of processes, files layouts, YAML or simulators: a call
 for a residual (``sample``), runs the rollout, and tells it the cost (``train``).
 """
 
-from f3l_cli.crkr.kernels import GaussianKernel, Kernel, kernel_from_dict, register_kernel
-from f3l_cli.crkr.settings import UnitSettings
-from f3l_cli.crkr.unit import Baseline, CrKR, CrKRPlusPlus, Expansion, TrainResult
 from f3l_cli.crkr.ccmaes import CCmaEs, CCmaEsSettings  # noqa: E402  (after unit: they build on it)
 from f3l_cli.crkr.creps import CReps, CRepsSettings  # noqa: E402
+from f3l_cli.crkr.kernels import GaussianKernel, Kernel, kernel_from_dict, register_kernel
 from f3l_cli.crkr.learners import LEARNERS, learner_class, unit_from_state_dict  # noqa: E402
+from f3l_cli.crkr.settings import UnitSettings
+from f3l_cli.crkr.unit import Baseline, CrKR, CrKRPlusPlus, Expansion, TrainResult
 
 __all__ = [
     "Baseline", "CCmaEs", "CCmaEsSettings", "CReps", "CRepsSettings", "CrKR", "CrKRPlusPlus", "Expansion",

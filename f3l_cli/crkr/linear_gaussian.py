@@ -28,6 +28,7 @@ from f3l_cli.crkr.kernels import kernel_from_dict
 from f3l_cli.crkr.settings import describe_validation_error
 from f3l_cli.crkr.unit import Baseline, CrKRPlusPlus, Expansion, TrainResult, _jsonable_rng_state, _rng_from_state
 from f3l_cli.errors import InputError, SettingsError
+from f3l_cli.storage import check_header
 
 STATE_FORMAT = "f3l-linear-gaussian-unit"
 STATE_VERSION = 1
@@ -259,9 +260,7 @@ class LinearGaussianUnit:
 
     @classmethod
     def from_state_dict(cls, arrays: dict[str, np.ndarray], meta: dict[str, Any]) -> "LinearGaussianUnit":
-        if meta.get("format") != STATE_FORMAT or meta.get("version") != STATE_VERSION:
-            raise InputError(f"not a state this f3l reads as a {cls.kind} unit (format {meta.get('format')!r} "
-                             f"version {meta.get('version')}; it reads {STATE_FORMAT!r} version {STATE_VERSION})")
+        check_header(meta, STATE_FORMAT, STATE_VERSION, f"{cls.kind} unit state")
         if meta.get("kind") != cls.kind:
             raise InputError(f"this state is of a {meta.get('kind')} unit, not {cls.kind}")
         unit = cls(cls.settings_class(**meta["settings"]), rng=_rng_from_state(meta["rng"]))

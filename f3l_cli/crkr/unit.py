@@ -17,7 +17,6 @@ thesis-style algorithm, kept for honest timing.
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import warnings
@@ -33,6 +32,7 @@ from f3l_cli.crkr.kernels import GaussianKernel, Kernel, kernel_from_dict
 from f3l_cli.crkr.settings import UnitSettings
 from f3l_cli.crkr.standardization import Pool, neighbour_costs, standardized_cost
 from f3l_cli.errors import InputError
+from f3l_cli.storage import check_header, read_npz, write_npz
 
 STATE_FORMAT = "f3l-crkr-unit"
 STATE_VERSION = 1
@@ -119,17 +119,17 @@ class _Factor:
     def add(self, k_col: np.ndarray, diag_value: float, floor: float) -> tuple[np.ndarray, float]:
         """Append the sample whose kernel column against the held samples, and diagonal, are given."""
         m = self.m
-        l = self.solve(k_col)
-        pivot2 = diag_value - float(l @ l)
+        row = self.solve(k_col)
+        pivot2 = diag_value - float(row @ row)
         if not pivot2 > floor:
             pivot2 = floor
             self.jittered += 1
         pivot = math.sqrt(pivot2)
         off = m * (m + 1) // 2
-        self.ap[off : off + m] = l
+        self.ap[off : off + m] = row
         self.ap[off + m] = pivot
         self.m = m + 1
-        return l, pivot
+        return row, pivot
 
     def dense(self) -> np.ndarray:
         L = np.zeros((self.m, self.m))
@@ -201,8 +201,8 @@ class _Round:
         self.diag_mean[m], self.diag_abs[m] = kss + lam * c_mean, kss + lam * c_abs
         if not self.naive:
             k_col = self.kernel_columns(s[None])[:, 0]
-            l, pivot = self.f_mean.add(k_col, self.diag_mean[m], floor)
-            self.Z[m] = (gamma - l @ self.Z[:m]) / pivot
+            row, pivot = self.f_mean.add(k_col, self.diag_mean[m], floor)
+            self.Z[m] = (gamma - row @ self.Z[:m]) / pivot
             if self.f_abs is not self.f_mean:
                 self.f_abs.add(k_col, self.diag_abs[m], floor)
         self.m = m + 1
@@ -605,22 +605,12 @@ class CrKRPlusPlus:
     def save(self, path: str | os.PathLike) -> Path:
         """Write the unit to an .npz (arrays + JSON meta), atomically."""
         arrays, meta = self.state_dict()
-        path = Path(path)
-        tmp = path.with_name(path.name + ".tmp")
-        with open(tmp, "wb") as f:
-            np.savez(f, __meta__=np.frombuffer(json.dumps(meta).encode(), dtype=np.uint8), **arrays)
-        os.replace(tmp, path)
-        return path
+        write_npz(path, arrays, meta)
+        return Path(path)
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> "CrKRPlusPlus":
-        try:
-            with np.load(path, allow_pickle=False) as data:
-                arrays = {k: data[k] for k in data.files if k != "__meta__"}
-                meta = json.loads(data["__meta__"].tobytes().decode())
-        except (OSError, ValueError, KeyError) as exc:
-            raise InputError(f"{path}: not a readable unit state ({exc})") from None
-        return cls.from_state_dict(arrays, meta)
+        return cls.from_state_dict(*read_npz(path))
 
 
 class CrKR(CrKRPlusPlus):
@@ -638,11 +628,7 @@ class CrKR(CrKRPlusPlus):
 
 
 def check_state_meta(meta: dict[str, Any], kind: str) -> None:
-    if meta.get("format") != STATE_FORMAT:
-        raise InputError(f"not an f3l unit state (format {meta.get('format')!r})")
-    if meta.get("version") != STATE_VERSION:
-        raise InputError(f"unit state version {meta.get('version')} cannot be read by this f3l "
-                         f"(it reads version {STATE_VERSION})")
+    check_header(meta, STATE_FORMAT, STATE_VERSION, f"{kind} unit state")
     if meta.get("kind") != kind:
         raise InputError(f"this state is of a {meta.get('kind')} unit, not {kind}")
 

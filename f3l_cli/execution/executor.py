@@ -1,17 +1,10 @@
-"""Evaluating rollouts: one rollout, serial execution, and how to choose an executor.
+"""Executing rollouts: serial execution, and how to choose an executor.
 
 A rollout is independent of every other given the policy, so an executor only maps
-``(state, parameters, seed)`` to an outcome. Results come back in submission order and the
-step trains on them in that order, which is why the worker count never changes a result. A
-task that raises or returns anything but a finite number ≥ 0 gives a failed outcome, never an
-exception (a zero cost is a valid evaluation, though no unit can learn from it); when it raised,
-the outcome keeps the traceback, which the recording stores with the rollout.
-
-The seed is the rollout's place in the run's seed tree (``f3l_cli.f3l.step.task_seed``). A
-task whose ``cost`` (or ``summary``) takes a keyword ``rng`` is given
-``numpy.random.default_rng(SeedSequence(seed[0], spawn_key=seed[1:]))``, built where the
-rollout runs, so its draws belong to the rollout and not to the process, the worker or the
-order of execution. A task without the keyword is called as before.
+``(state, parameters, seed)`` to an outcome (:mod:`f3l_cli.tasks.rollout`: one rollout, with
+the task's faults turned into a failed outcome and its generator built from the seed). Results
+come back in submission order and the step trains on them in that order, which is why the worker
+count never changes a result.
 
 Pools of workers (local processes: :mod:`f3l_cli.execution.pool`; Ray actors:
 :mod:`f3l_cli.execution.ray_pool`) add retries on a dead worker and rollout time-outs.
@@ -19,112 +12,16 @@ Pools of workers (local processes: :mod:`f3l_cli.execution.pool`; Ray actors:
 
 from __future__ import annotations
 
-import functools
-import inspect
-import math
-import numbers
 import os
 import signal
 import threading
 import time
-import traceback
 from concurrent.futures import Future
-from dataclasses import dataclass
-from typing import Callable
 
-import numpy as np
+from f3l_cli.tasks.registry import TaskRef
+from f3l_cli.tasks.rollout import Outcome, Seed, evaluate
 
-from f3l_cli.tasks.protocol import build_task
-from f3l_cli.tasks.registry import add_search_path, task_class
-
-Seed = tuple[int, ...]  # (root seed, *spawn key): plain integers, so it crosses any process boundary
 EXECUTORS = ("local", "ray")
-MAX_TRACEBACK = 8000  # characters of a task's traceback kept with its failed rollout (the end of it)
-
-
-@dataclass(frozen=True)
-class TaskRef:
-    """How a worker rebuilds the task: plain strings and JSON-like options."""
-
-    performer: str
-    options: dict
-    search_path: tuple[str, ...] = ()
-
-    def build(self):
-        add_search_path(*self.search_path)
-        return build_task(task_class(self.performer), dict(self.options), self.performer)
-
-
-@dataclass(frozen=True)
-class Outcome:
-    cost: float | None  # None when the rollout failed
-    error: str | None
-    wall_s: float
-    info: dict | None = None  # the task's `summary` beyond the cost (e.g. fell, thesis_cost)
-    traceback: str | None = None  # where the task raised, when it did
-
-
-def generator(seed: Seed) -> np.random.Generator:
-    """The generator a task receives for the rollout with this seed."""
-    return np.random.default_rng(np.random.SeedSequence(seed[0], spawn_key=tuple(seed[1:])))
-
-
-def entry_point(task) -> tuple[Callable, bool, bool]:
-    """The method a rollout calls, whether it takes the keyword ``rng``, and whether it is
-    ``summary`` (preferred when the task has one; it returns a dict) rather than ``cost``."""
-    summary = getattr(task, "summary", None)
-    method = summary if callable(summary) else task.cost
-    return method, _takes_rng(getattr(method, "__func__", method)), callable(summary)
-
-
-@functools.lru_cache(maxsize=None)
-def _takes_rng(function) -> bool:
-    """Looked at once per function: does it accept ``rng=`` by keyword?"""
-    try:
-        parameter = inspect.signature(function).parameters.get("rng")
-    except (TypeError, ValueError):  # no signature to read (a builtin): call it without
-        return False
-    return parameter is not None and parameter.kind in (parameter.POSITIONAL_OR_KEYWORD, parameter.KEYWORD_ONLY)
-
-
-def cost_error(value) -> str | None:
-    """Why a task's return value is not a cost (None when it is one): a real number (or a 0-d
-    numeric array), finite and not negative. Text that looks like a number is refused."""
-    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
-        value = value.item()
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        shown = type(value).__name__ + (f" {value!r}" if isinstance(value, (str, bytes, np.ndarray)) else "")
-        return f"task returned {shown}, not a number"
-    cost = float(value)
-    if not math.isfinite(cost):
-        return f"task returned a non-finite cost ({cost})"
-    if cost < 0:
-        return f"task returned a negative cost ({cost}); costs must be > 0 to learn from"
-    return None
-
-
-def evaluate(task, state: tuple[float, ...], params: tuple[float, ...], seed: Seed | None = None) -> Outcome:
-    """One rollout, with the task's faults turned into a failed outcome. A task with a
-    ``summary(state, params) -> dict`` is asked that instead of ``cost``: its "cost" entry is
-    the cost, the rest (JSON values) travels as ``info`` into the recording and the reports.
-    With a seed, a method that takes ``rng`` gets the rollout's generator."""
-    start = time.perf_counter()
-    info = None
-    try:
-        s, p = np.array(state, dtype=float), np.array(params, dtype=float)
-        method, takes_rng, is_summary = entry_point(task)
-        value = method(s, p, rng=generator(seed)) if takes_rng and seed is not None else method(s, p)
-        if is_summary:
-            info = dict(value)
-            value = info.pop("cost")
-    except Exception as exc:  # user code: record it (with where it raised) and go on
-        return Outcome(None, f"task raised {type(exc).__name__}: {exc}"[:500], time.perf_counter() - start,
-                       traceback=traceback.format_exc()[-MAX_TRACEBACK:])
-    wall = time.perf_counter() - start
-    error = cost_error(value)
-    if error:
-        return Outcome(None, error, wall, info)
-    return Outcome(float(value), None, wall, info)  # a cost of 0 is valid here; learning refuses it (StepRun.tell)
 
 
 def _done(outcome: Outcome) -> Future:
@@ -145,8 +42,8 @@ class SerialExecutor:
                timeout: float | None = None) -> list[Future]:
         if timeout is not None:
             raise ValueError("rollouts in this process cannot be stopped; use a pool for time-outs")
-        seeds = seeds if seeds is not None else [None] * len(jobs)
-        return [_done(evaluate(self.task, state, params, seed)) for (state, params), seed in zip(jobs, seeds)]
+        per_job: list[Seed | None] = list(seeds) if seeds is not None else [None] * len(jobs)
+        return [_done(evaluate(self.task, state, params, seed)) for (state, params), seed in zip(jobs, per_job)]
 
     def close(self) -> None:
         pass

@@ -12,14 +12,17 @@ Ray is an optional extra: ``pip install -e '.[ray]'``.
 
 from __future__ import annotations
 
+import logging
 import os
 import socket
-import sys
 from concurrent.futures import Future
 
 from f3l_cli.errors import F3lError
-from f3l_cli.execution.executor import Outcome, Seed, TaskRef, evaluate
 from f3l_cli.execution.pool import Attempt, WorkerLost, WorkerPool
+from f3l_cli.tasks.registry import TaskRef
+from f3l_cli.tasks.rollout import Outcome, Seed, evaluate
+
+log = logging.getLogger(__name__)
 
 READY_TIMEOUT_S = 300  # for the actors to start and build their task
 LOCAL_OBJECT_STORE = 256 * 2**20  # bytes; rollouts move a few numbers
@@ -93,7 +96,7 @@ class RayExecutor(WorkerPool):
             raise F3lError(f"a Ray actor could not build the task: {_first_line(exc)}") from None
         self._idle = list(self._actors)
         where = address or "a local Ray"
-        print(f"executor: {workers} Ray actors on {where}", file=sys.stderr, flush=True)
+        log.info("executor: %d Ray actors on %s", workers, where)
         self._start_dispatcher()
 
     def _replace(self, actor) -> None:

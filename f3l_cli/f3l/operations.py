@@ -12,8 +12,8 @@ import numpy as np
 from f3l_cli.crkr import Baseline, Expansion, learner_class
 from f3l_cli.errors import StructureError
 from f3l_cli.f3l.mix import OPLUS
-from f3l_cli.f3l.primitive import COLUMNS, Primitive
-from f3l_cli.f3l.structure import Learned
+from f3l_cli.f3l.plan import Learned
+from f3l_cli.f3l.primitive import Primitive
 
 
 def new_unit(learned: Learned, start: Primitive | None, rng: np.random.Generator):
@@ -45,7 +45,7 @@ def branch(source: Primitive, into: dict[str, tuple[int, ...]], parameters: dict
             out[name] = Primitive(name, source.states, parameters[name], new)
         else:
             # a composite: keep it whole and select the columns on evaluation
-            out[name] = Primitive(name, source.states, parameters[name], None, (source,), COLUMNS + ",".join(map(str, cols)))
+            out[name] = Primitive(name, source.states, parameters[name], None, (source,), columns=tuple(cols))
     return out
 
 

@@ -16,9 +16,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from f3l_cli.errors import InputError, RunDirError
+from f3l_cli.errors import InputError, StoredFileError
 from f3l_cli.f3l.mix import combine_outputs
-from f3l_cli.f3l.primitive import Primitive, read_npz, write_npz
+from f3l_cli.f3l.primitive import Primitive
+from f3l_cli.storage import check_header, read_npz, write_npz
 
 FORMAT = "f3l-policy"
 VERSION = 1
@@ -99,12 +100,7 @@ class Policy:
     @classmethod
     def load(cls, path: str | os.PathLike) -> "Policy":
         arrays, meta = read_npz(path)
-        if meta.get("format") != FORMAT:
-            raise RunDirError(f"{path}: not an f3l policy (format {meta.get('format')!r}); "
-                              "make one with `f3l export RUN_DIR -o policy.npz`")
-        if meta.get("version") != VERSION:
-            raise RunDirError(f"{path}: policy format version {meta.get('version')} cannot be read by "
-                              f"this f3l (it reads version {VERSION})")
+        check_header(meta, FORMAT, VERSION, str(path), "make one with `f3l export RUN_DIR -o policy.npz`")
         primitives = tuple(
             Primitive.from_arrays({k.split("/", 1)[1]: v for k, v in arrays.items()
                                    if k.startswith(f"primitive{i}/")}, m)
@@ -117,4 +113,4 @@ class Policy:
                        tuple(meta["task_states"]), ranges(meta["task_space"]), tuple(meta["task_parameters"]),
                        tuple(float(v) for v in meta["task_defaults"]), dict(meta.get("source", {})))
         except (KeyError, TypeError, ValueError) as exc:
-            raise RunDirError(f"{path}: damaged policy header ({type(exc).__name__}: {exc})") from None
+            raise StoredFileError(f"{path}: damaged policy header ({type(exc).__name__}: {exc})") from None

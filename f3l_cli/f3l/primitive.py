@@ -12,18 +12,15 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import zipfile
-import zlib
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from f3l_cli.crkr import Baseline, Expansion, kernel_from_dict
-from f3l_cli.errors import RunDirError
+from f3l_cli.storage import check_header, read_npz, write_npz
 
 FORMAT = "f3l-primitive"
-COLUMNS = "columns:"
+COLUMNS = "columns:"  # the stored ``combine`` of a branch of a composite: "columns:0,2"
 VERSION = 1
 
 
@@ -37,6 +34,7 @@ class Primitive:
     baseline: Baseline | None = None  # the learnable form
     parts: tuple["Primitive", ...] = ()  # a combination that is not a single kernel sum
     combine: str = "oplus"
+    columns: tuple[int, ...] = ()  # a branch of a composite: these output columns of its one part
 
     @property
     def learnable(self) -> bool:
@@ -51,9 +49,8 @@ class Primitive:
                 return np.zeros((states.shape[0], len(self.parameters)))
             cols = [state_names.index(s) for s in self.states]
             return self.baseline.mean(states[:, cols])
-        if self.combine.startswith(COLUMNS):  # a branch of a composite
-            cols = [int(c) for c in self.combine[len(COLUMNS):].split(",")]
-            return self.parts[0](states, state_names)[:, cols]
+        if self.columns:
+            return self.parts[0](states, state_names)[:, list(self.columns)]
         return combine_outputs(self.combine, [p(states, state_names) for p in self.parts],
                                [p.parameters for p in self.parts], self.parameters)
 
@@ -61,7 +58,8 @@ class Primitive:
     def arrays(self) -> tuple[dict[str, np.ndarray], dict]:
         arrays: dict[str, np.ndarray] = {}
         meta: dict = {"format": FORMAT, "version": VERSION, "name": self.name, "states": list(self.states),
-                      "parameters": list(self.parameters), "combine": self.combine}
+                      "parameters": list(self.parameters),
+                      "combine": COLUMNS + ",".join(map(str, self.columns)) if self.columns else self.combine}
         if self.baseline is not None:
             b = self.baseline
             meta["kernels"] = [e.kernel.to_dict() for e in b.expansions]
@@ -82,11 +80,7 @@ class Primitive:
 
     @classmethod
     def from_arrays(cls, arrays: dict[str, np.ndarray], meta: dict) -> "Primitive":
-        if meta.get("format") != FORMAT:
-            raise RunDirError(f"not an f3l primitive (format {meta.get('format')!r})")
-        if meta.get("version") != VERSION:
-            raise RunDirError(f"primitive format version {meta.get('version')} cannot be read by this "
-                              f"f3l (it reads version {VERSION})")
+        check_header(meta, FORMAT, VERSION, f"primitive {meta.get('name', '?')}")
         baseline = None
         if "kernels" in meta:
             exps = tuple(Expansion(kernel_from_dict(k), arrays[f"expansion{i}_centres"], arrays[f"expansion{i}_weights"])
@@ -95,8 +89,10 @@ class Primitive:
                                 arrays.get("pool_states"), arrays.get("pool_costs"), int(meta["n_samples"]))
         parts = tuple(cls.from_arrays({k.split("/", 1)[1]: v for k, v in arrays.items() if k.startswith(f"part{j}/")}, m)
                       for j, m in enumerate(meta.get("parts", [])))
+        combine = meta.get("combine", "oplus")
+        columns = tuple(int(c) for c in combine[len(COLUMNS):].split(",")) if combine.startswith(COLUMNS) else ()
         return cls(meta["name"], tuple(meta["states"]), tuple(meta["parameters"]), baseline, parts,
-                   meta.get("combine", "oplus"))
+                   "oplus" if columns else combine, columns)
 
     def fingerprint(self) -> str:
         """SHA-256 over the arrays (names, dtypes, shapes, bytes) and the kernels: equal iff bit-identical."""
@@ -118,26 +114,3 @@ class Primitive:
     def load(cls, path: str | os.PathLike) -> "Primitive":
         arrays, meta = read_npz(path)
         return cls.from_arrays(arrays, meta)
-
-
-def write_npz(path: str | os.PathLike, arrays: dict[str, np.ndarray], meta: dict) -> None:
-    """Arrays plus JSON meta in one .npz, written to a temporary name, fsynced, then renamed."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "wb") as f:
-        np.savez(f, __meta__=np.frombuffer(json.dumps(meta).encode(), dtype=np.uint8), **arrays)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
-
-
-def read_npz(path: str | os.PathLike) -> tuple[dict[str, np.ndarray], dict]:
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            arrays = {k: data[k] for k in data.files if k != "__meta__"}
-            meta = json.loads(data["__meta__"].tobytes().decode())
-    except FileNotFoundError:
-        raise RunDirError(f"{path}: missing") from None
-    except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile, zlib.error) as exc:
-        raise RunDirError(f"{path}: damaged or not an f3l file ({exc})") from None
-    return arrays, meta

@@ -1,6 +1,6 @@
 """The YAML language of learning structures, as frozen pydantic models.
 
-These models check form only (keys, types, signs); :mod:`f3l_cli.f3l.structure` checks meaning
+These models check form only (keys, types, signs); :mod:`f3l_cli.f3l.compiler` checks meaning
 (names, the DAG, ranges against the task). Unit settings keep the thesis' camelCase names and
 are validated by the engine's :class:`~f3l_cli.crkr.UnitSettings`; the step keys below are the
 framework's own and share the ``defaults``/``settings`` blocks with them.

@@ -26,12 +26,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from f3l_cli.crkr import unit_from_state_dict
-from f3l_cli.errors import RunDirError, TaskError
-from f3l_cli.execution.executor import Outcome
+from f3l_cli.errors import TaskError
+from f3l_cli.f3l.curve import CurvePoint, curve_points
 from f3l_cli.f3l.mix import combine_outputs
 from f3l_cli.f3l.operations import new_unit
+from f3l_cli.f3l.plan import LearnStep, Plan
 from f3l_cli.f3l.primitive import Primitive
-from f3l_cli.f3l.structure import Plan, StepPlan
+from f3l_cli.storage import check_header
+from f3l_cli.tasks.rollout import Outcome
 
 CHECKPOINT_FORMAT = "f3l-step-checkpoint"
 CHECKPOINT_VERSION = 1
@@ -96,7 +98,7 @@ class TaskFrame:
         return self.defaults[self._param_cols] + offsets
 
 
-def test_grid(plan: Plan, step: StepPlan, points: int) -> np.ndarray:
+def test_grid(plan: Plan, step: LearnStep, points: int) -> np.ndarray:
     """A fixed grid inside the step's ranges (pinned states stay pinned)."""
     axes = [np.array([lo]) if lo == hi else np.linspace(lo, hi, points) for lo, hi in step.ranges]
     return np.array(list(itertools.product(*axes)), dtype=float)
@@ -105,7 +107,7 @@ def test_grid(plan: Plan, step: StepPlan, points: int) -> np.ndarray:
 class StepRun:
     """The rollout loop of one learning step; all its state is in ``state_dict``."""
 
-    def __init__(self, plan: Plan, step: StepPlan, inputs: dict[str, Primitive], frame: TaskFrame,
+    def __init__(self, plan: Plan, step: LearnStep, inputs: dict[str, Primitive], frame: TaskFrame,
                  restore: tuple[dict, dict] | None = None):
         self.plan, self.step, self.frame = plan, step, frame
         self.settings = step.settings
@@ -121,7 +123,7 @@ class StepRun:
                 for i, u in enumerate(step.learn)]
             self.rollouts = self.failed = self.rejected = 0
             self.start_samples = [u.n_samples for u in self.units]
-            self.curve: list[list[float]] = []  # [rollouts, mean test cost, failed test rollouts]
+            self.curve: list[CurvePoint] = []
             self.next_test = 0 if self.settings.testEvery else None
         else:
             self._restore(*restore)
@@ -142,7 +144,7 @@ class StepRun:
     @property
     def test_due(self) -> bool:
         return self.next_test is not None and (self.rollouts >= self.next_test or
-                                               (self.done and (not self.curve or self.curve[-1][0] != self.rollouts)))
+                                               (self.done and (not self.curve or self.curve[-1].rollouts != self.rollouts)))
 
     # -- ask ---------------------------------------------------------------------------------
     def _mix(self, states: np.ndarray, residuals: list[np.ndarray] | None) -> np.ndarray:
@@ -222,7 +224,7 @@ class StepRun:
     def tell_test(self, outcomes: list[Outcome]) -> None:
         costs = [o.cost for o in outcomes if o.cost is not None]
         mean = float(np.mean(costs)) if costs else float("nan")
-        self.curve.append([self.rollouts, mean, len(outcomes) - len(costs)])
+        self.curve.append(CurvePoint(self.rollouts, mean, len(outcomes) - len(costs)))
         every = self.settings.testEvery
         self.next_test = (self.rollouts // every + 1) * every
 
@@ -252,13 +254,12 @@ class StepRun:
         return arrays, meta
 
     def _restore(self, arrays: dict, meta: dict) -> None:
-        if meta.get("format") != CHECKPOINT_FORMAT or meta.get("version") != CHECKPOINT_VERSION:
-            raise RunDirError(f"checkpoint of step {self.step.id} has format {meta.get('format')!r} "
-                              f"version {meta.get('version')}; this f3l reads version {CHECKPOINT_VERSION}")
+        check_header(meta, CHECKPOINT_FORMAT, CHECKPOINT_VERSION, f"checkpoint of step {self.step.id}")
         self.units = []
         for i, m in enumerate(meta["units"]):
             prefix = f"unit{i}/"
             self.units.append(unit_from_state_dict(
                 {k[len(prefix):]: v for k, v in arrays.items() if k.startswith(prefix)}, m))
         self.rollouts, self.failed, self.rejected = meta["rollouts"], meta["failed"], meta["rejected"]
-        self.start_samples, self.curve, self.next_test = meta["start_samples"], meta["curve"], meta["next_test"]
+        self.start_samples, self.next_test = meta["start_samples"], meta["next_test"]
+        self.curve = curve_points(meta["curve"])

@@ -24,9 +24,9 @@ from __future__ import annotations
 import csv
 import hashlib
 import itertools
+import logging
 import math
 import shutil
-import sys
 from concurrent.futures import FIRST_COMPLETED, wait
 from pathlib import Path
 
@@ -34,14 +34,17 @@ import numpy as np
 import yaml
 
 from f3l_cli.errors import Interrupted, StructureError
-from f3l_cli.execution.executor import TaskRef, make_executor
+from f3l_cli.execution.executor import make_executor
+from f3l_cli.f3l.compiler import MAX_GRID_CELLS, grid_axis
 from f3l_cli.f3l.policy import Policy
 from f3l_cli.f3l.step import EVALUATION_STREAM, TaskFrame, task_seed
-from f3l_cli.f3l.structure import MAX_GRID_CELLS, grid_axis
 from f3l_cli.reports import plots
 from f3l_cli.runs.export import open_policy
 from f3l_cli.runs.progress import EpisodeProgress
 from f3l_cli.runs.rundir import swap_in, utc_now, write_json
+from f3l_cli.tasks.registry import TaskRef
+
+log = logging.getLogger(__name__)
 
 DEFAULT_POINTS = 9
 TOLERANCE = 0.05  # a cell is counted as worse than the defaults when its cost exceeds theirs by more
@@ -238,7 +241,7 @@ def _write(folder: Path, report: dict, policy: Policy, axes: list, repeats: int)
                            states=policy.states, units=report["units"])
         plots.html_report(tmp / "report.html", report, [tmp / "heatmap.png", tmp / "curves.png"])
         if folder.exists():
-            print(f"replacing the report in {folder}", file=sys.stderr)
+            log.info("replacing the report in %s", folder)
         swap_in(tmp, folder)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)

@@ -10,21 +10,22 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from f3l_cli.errors import F3lError, RunDirError
-from f3l_cli.f3l.primitive import read_npz
+from f3l_cli.errors import F3lError, RunDirError, StoredFileError
+from f3l_cli.f3l.plan import LearnStep
 from f3l_cli.recording.mcap_io import scan_report
-from f3l_cli.recording.run_log import missing_rollouts, recorded
 from f3l_cli.runs.console import NAME as CONSOLE_LOG
+from f3l_cli.runs.run_log import missing_rollouts, recorded
 from f3l_cli.runs.rundir import RunDir
+from f3l_cli.storage import read_npz
 
 
 def describe(path: str | Path) -> dict:
     if Path(path).is_file():
-        from f3l_cli.recording.telemetry import describe_recording
+        from f3l_cli.sim.telemetry import describe_recording
         return describe_recording(path)
     rd = RunDir.open(path, lock=False)
     info = rd.info()
-    from f3l_cli.f3l.runner import fingerprints
+    from f3l_cli.runs.runner import fingerprints
     from f3l_cli.runs.session import load_plan
     plan = load_plan(rd)
     completed = set(rd.completed_steps())
@@ -32,7 +33,7 @@ def describe(path: str | Path) -> dict:
     for step in plan.steps:
         entry = {"kind": step.kind, "after": list(step.after), "status": "PENDING"}
         try:
-            ck = rd.load_checkpoint(step.id) if step.kind == "learn" else None
+            ck = rd.load_checkpoint(step.id) if isinstance(step, LearnStep) else None
         except RunDirError as exc:
             ck = None
             entry.update(status="DAMAGED", problem=str(exc))
@@ -56,7 +57,7 @@ def describe(path: str | Path) -> dict:
     if (rd.path / CONSOLE_LOG).exists():
         out["console_log"] = str(rd.path / CONSOLE_LOG)
     out["primitives"] = fingerprints(plan, rd)
-    out["recording"] = _recording(rd, [s.id for s in plan.steps if s.kind == "learn"], info)
+    out["recording"] = _recording(rd, [s.id for s in plan.learn_steps], info)
     return out
 
 
@@ -65,7 +66,7 @@ def _completed(rd: RunDir, step_id: str, entry: dict) -> None:
         summary = rd.step_summary(step_id)
         for name in summary["primitives"]:
             read_npz(rd.result_dir(step_id) / f"{name}.npz")
-    except RunDirError as exc:
+    except (RunDirError, StoredFileError) as exc:
         entry.update(status="DAMAGED", problem=f"{exc}; delete {rd.result_dir(step_id)} and "
                                                f"`f3l resume {rd.path}` redoes the step")
         return
@@ -100,7 +101,7 @@ def _recording(rd: RunDir, learn_steps: list[str], info: dict) -> dict:
 
 def render(info: dict) -> str:
     if "recording_of" in info:
-        from f3l_cli.recording.telemetry import render_recording
+        from f3l_cli.sim.telemetry import render_recording
         return render_recording(info)
     lines = [f"run {info['name']} [{info['status']}] seed {info['seed']}  {info['run_dir']}",
              f"  started {info['started']}, stopped {info['stopped']}, {info['sessions']} session(s)",

@@ -7,9 +7,10 @@ import math
 from pathlib import Path
 
 from f3l_cli.errors import F3lError
+from f3l_cli.f3l.curve import curve_points
 from f3l_cli.f3l.policy import Policy
-from f3l_cli.f3l.runner import fingerprints, policy
-from f3l_cli.f3l.structure import Plan
+from f3l_cli.runs.runner import fingerprints, policy
+from f3l_cli.f3l.plan import LearnStep, Plan
 from f3l_cli.runs.rundir import RunDir, utc_now
 from f3l_cli.runs.session import load_plan
 
@@ -29,8 +30,7 @@ def run_policy(path: str | Path, step: str | None = None) -> tuple[Policy, Plan,
         raise F3lError(f"{rd.path} has not finished (steps {', '.join(missing)} pending); use a completed "
                        f"step with --step, or `f3l resume {rd.path}` first")
     primitives = policy(plan, rd, step)
-    learn = [plan.step(step)] if step is not None and plan.step(step).kind == "learn" else \
-        [s for s in plan.steps if s.kind == "learn"]
+    learn = [plan.step(step)] if step is not None and isinstance(plan.step(step), LearnStep) else plan.learn_steps
     ranges = {name: [min(s.ranges[i][0] for s in learn), max(s.ranges[i][1] for s in learn)]
               for i, name in enumerate(plan.states)}
     source = {
@@ -42,7 +42,7 @@ def run_policy(path: str | Path, step: str | None = None) -> tuple[Policy, Plan,
         "training_ranges": ranges, "curves": curves(plan, rd),
         "evaluation": {"options": plan.evaluation_options, "grid": list(plan.evaluation_grid)},
         "search_path": list(plan.search_path),
-        "test_ranges": {s.id: [list(r) for r in s.ranges] for s in plan.steps if s.kind == "learn"},
+        "test_ranges": {s.id: [list(r) for r in s.ranges] for s in plan.learn_steps},
     }
     pol = Policy(tuple(primitives), plan.combine, plan.states, plan.parameters, plan.space, plan.performer,
                  dict(plan.task_options), plan.task_states, plan.task_space, plan.task_parameters,
@@ -63,17 +63,16 @@ def open_policy(path: str | Path, step: str | None = None) -> Policy:
 
 
 def curves(plan: Plan, rd: RunDir) -> dict[str, list]:
-    """Per learning step: [rollouts, mean test cost] points, from results or checkpoints."""
+    """Per learning step: [rollouts, mean test cost] points (cost None where every test rollout
+    failed), from results or checkpoints."""
     out = {}
     completed = set(rd.completed_steps())
-    for s in plan.steps:
-        if s.kind != "learn":
-            continue
+    for s in plan.learn_steps:
         if s.id in completed:
-            curve = rd.step_summary(s.id).get("curve", [])
+            curve = curve_points(rd.step_summary(s.id).get("curve", []))
         else:
             ck = rd.load_checkpoint(s.id)
-            curve = ck[1]["curve"] if ck else []
-        out[s.id] = [[int(c[0]), None if c[1] is None or (isinstance(c[1], float) and math.isnan(c[1])) else c[1]]
-                     for c in curve]
+            curve = curve_points(ck[1]["curve"]) if ck else []
+        out[s.id] = [[int(c.rollouts), None if c.cost is None or (isinstance(c.cost, float) and math.isnan(c.cost))
+                      else c.cost] for c in curve]
     return out

@@ -13,6 +13,7 @@ import json
 from pathlib import Path
 
 from f3l_cli.errors import RunDirError
+from f3l_cli.f3l.curve import curve_points
 from f3l_cli.runs.rundir import RunDir, read_json
 
 
@@ -62,9 +63,9 @@ def _final_test_cost(rd: RunDir, learn: list[str], completed: set) -> dict | Non
                 curve = ck[1].get("curve", []) if ck else []
         except RunDirError:
             continue
-        points = [c for c in curve if c[1] is not None and c[1] == c[1]]
+        points = [c for c in curve_points(curve) if c.cost is not None and c.cost == c.cost]
         if points:
-            return {"step": sid, "rollouts": points[-1][0], "cost": points[-1][1]}
+            return {"step": sid, "rollouts": points[-1].rollouts, "cost": points[-1].cost}
     return None
 
 

@@ -44,8 +44,8 @@ def rollouts_left(plan, completed: set, runs: dict) -> float:
     accepted = sum(r.new_samples for r in runs.values())
     overall = spent / accepted if accepted >= 10 else 1.0
     left = 0.0
-    for step in plan.steps:
-        if step.kind != "learn" or step.id in completed:
+    for step in plan.learn_steps:
+        if step.id in completed:
             continue
         st = step.settings
         run = runs.get(step.id)
@@ -168,7 +168,7 @@ class StepProgress(_Reporter):
         t0, r0 = self._t0[sid]
         elapsed = time.perf_counter() - t0
         self._bar.update(self._tasks[sid], completed=run.settings.samplesToStop)
-        curve = f", test cost {run.curve[0][1]:.4g} -> {run.curve[-1][1]:.4g}" if run.curve else ""
+        curve = f", test cost {run.curve[0].cost:.4g} -> {run.curve[-1].cost:.4g}" if run.curve else ""
         line = (f"step {sid} done: {run.rollouts} rollouts ({run.rejected} rejected, {run.failed} failed) "
                 f"in {elapsed:.1f}s{curve}")
         if self.live:

@@ -21,7 +21,6 @@ the old or the new version. Nothing is pickled.
 
 from __future__ import annotations
 
-import contextlib
 import datetime as _dt
 import fcntl
 import json
@@ -35,8 +34,9 @@ import sys
 from importlib import metadata
 from pathlib import Path
 
-from f3l_cli.errors import RunDirError
-from f3l_cli.f3l.primitive import Primitive, read_npz, write_npz
+from f3l_cli.errors import RunDirError, StoredFileError
+from f3l_cli.f3l.primitive import Primitive
+from f3l_cli.storage import check_header, read_npz, replacing, write_npz
 
 RUN_FORMAT = "f3l-run"
 RUN_VERSION = 1
@@ -45,23 +45,6 @@ PACKAGES = ("f3l-cli", "numpy", "scipy", "pydantic", "pyyaml", "mcap", "typer", 
 
 def utc_now() -> str:
     return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
-
-
-@contextlib.contextmanager
-def replacing(path: Path):
-    """A temporary name beside ``path`` to write to: fsynced and renamed over ``path`` when the
-    block succeeds, removed when it fails (a full disk), so ``path`` is always the old file or
-    the whole new one, never a torn one."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    try:
-        yield tmp
-        with open(tmp, "rb+") as f:
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
 
 
 def write_json(path: Path, data: dict) -> None:
@@ -168,11 +151,10 @@ class RunDir:
                                  f"`f3l run STRUCTURE --run-dir {path}`" if started else ""))
         rd = cls(path)
         info = rd.info()
-        if info.get("format") != RUN_FORMAT:
-            raise RunDirError(f"{path}/run.json is not an f3l run record")
-        if info.get("version") != RUN_VERSION:
-            raise RunDirError(f"{path} was written by run format version {info.get('version')}; "
-                              f"this f3l reads version {RUN_VERSION}")
+        try:
+            check_header(info, RUN_FORMAT, RUN_VERSION, f"{path}/run.json")
+        except StoredFileError as exc:
+            raise RunDirError(str(exc)) from None
         if lock:
             rd.lock()
         return rd
@@ -259,7 +241,7 @@ class RunDir:
     def primitive(self, step_id: str, name: str) -> Primitive:
         try:
             return Primitive.load(self.result_dir(step_id) / f"{name}.npz")
-        except RunDirError as exc:
+        except StoredFileError as exc:
             raise RunDirError(f"{exc}; delete {self.result_dir(step_id)} and `f3l resume {self.path}` "
                               f"redoes step {step_id} (its recorded rollouts are replayed, not re-run)") from None
 
@@ -273,7 +255,7 @@ class RunDir:
             return None
         try:
             return read_npz(path)
-        except RunDirError as exc:
+        except StoredFileError as exc:
             raise RunDirError(f"{exc}; delete it and `f3l resume {self.path}` starts step {step_id} again, "
                               "replaying the rollouts the recording holds instead of re-running them") from None
 

@@ -11,15 +11,17 @@ import shlex
 from pathlib import Path
 
 from f3l_cli.errors import F3lError, Interrupted, RunDirError, TaskError
-from f3l_cli.execution.executor import TaskRef, make_executor
-from f3l_cli.f3l.runner import Runner, StopSignals, fingerprints, keep_for_resume
-from f3l_cli.f3l.structure import Plan, compile_file, compile_source
+from f3l_cli.execution.executor import make_executor
+from f3l_cli.runs.runner import Runner, StopSignals, fingerprints, keep_for_resume
+from f3l_cli.f3l.compiler import compile_file, compile_source
+from f3l_cli.f3l.plan import Plan
 from f3l_cli.f3l.yaml_source import key_path, load_text
-from f3l_cli.recording.run_log import RunRecorder, missing_rollouts, recorded
+from f3l_cli.runs.run_log import RunRecorder, missing_rollouts, recorded
 from f3l_cli.runs.console import NAME as CONSOLE_LOG
 from f3l_cli.runs.console import ConsoleLog
 from f3l_cli.runs.progress import StepProgress
 from f3l_cli.runs.rundir import RunDir, read_json, utc_now
+from f3l_cli.tasks.registry import TaskRef
 
 
 def start(structure: Path, *, out: Path | None, run_dir: Path | None, seed: int | None, workers: int | None,
@@ -101,7 +103,7 @@ def resume(path: Path, *, workers: int | None, argv: list[str], progress: bool |
             return rd
         check_before_running(plan)
         replay = recorded(rd.recording)
-        told = rd.rollout_counts([s.id for s in plan.steps if s.kind == "learn"])
+        told = rd.rollout_counts([s.id for s in plan.learn_steps])
         lost = missing_rollouts(replay[0], told)
         recorder = RunRecorder.reopen(rd.recording, keep_for_resume(rd))
         sessions = info.get("sessions", []) + [{"argv": argv, "started": utc_now(), "workers": workers,
@@ -130,7 +132,7 @@ def _execute(plan: Plan, rd: RunDir, where: tuple[str, int | None, str | None], 
              progress, log: ConsoleLog) -> None:
     """Run the plan's remaining steps; ``where`` is (executor kind, workers, Ray address)."""
     kind, workers, address = where
-    stoppable = any(s.settings.rolloutTimeout for s in plan.steps if s.kind == "learn")
+    stoppable = any(s.settings.rolloutTimeout for s in plan.learn_steps)
     executor = runner = None
     status, error = "FAILED", None
     try:

@@ -1,5 +1,7 @@
 """One walking episode (section 5.3.2): gait on flat ground, a linear fade of the slopes and
-parameters to their targets over fade_s, a hold for hold_s, stopped early by a fall.
+parameters to their targets over fade_s, a hold for hold_s, stopped early by a fall. Its
+settings and their checks are `EpisodeConfig`'s (episode_config); the walker turns readings into
+servo commands and the simulation facade runs the engine, so this is the loop between them.
 
 Control runs every 8 ms (the cost's time step); physics runs `physics_hz` (500 Hz by default:
 240 Hz made the open-loop gait U-turn in the feasibility trial).
@@ -9,17 +11,16 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
 from f3l_cli.sim import cost as cost_mod
-from f3l_cli.sim.defaults import DEFAULTS
+from f3l_cli.sim.episode_config import EpisodeConfig, HeadingGoal, Noise
 from f3l_cli.sim.fall import has_fallen
-from f3l_cli.sim.feedback import FeedbackSwitches, PadForces
-from f3l_cli.sim.servo import ServoModel
-from f3l_cli.sim.simulation import check_engine, open_simulation
+from f3l_cli.sim.feedback import PadForces
+from f3l_cli.sim.simulation import open_simulation
 from f3l_cli.sim.walker import ADAPT_STEPS, START_S, UPPER_BODY_POSTURE, Walker, faced_slopes
 
 __all__ = ["ADAPT_STEPS", "CONTROL_DT", "START_S", "UPPER_BODY_POSTURE", "Episode", "EpisodeConfig",
@@ -27,19 +28,6 @@ __all__ = ["ADAPT_STEPS", "CONTROL_DT", "START_S", "UPPER_BODY_POSTURE", "Episod
            "heading_schedule", "run"]
 
 CONTROL_DT = cost_mod.CONTROL_DT
-
-
-@dataclass(frozen=True)
-class Noise:
-    """Gaussian noise on the sensors and servo targets (standard deviations); zero = exact."""
-
-    imu_rad: float = 0.0      # on roll, pitch, yaw (rad) and on the yaw rate (rad/s)
-    fsr_n: float = 0.0        # on each pad reading (N; readings stay ≥ 0)
-    servo_rad: float = 0.0    # on each servo target (rad)
-    seed: int = 0
-
-
-HeadingGoal = Callable[[float, np.ndarray], float]  # (t, torso ground position) -> θ_goal (rad)
 
 
 def constant_heading(deg: float) -> HeadingGoal:
@@ -69,36 +57,6 @@ def around_pivot(pivot: Sequence[float]) -> HeadingGoal:
     def goal(t: float, pos: np.ndarray) -> float:
         return math.atan2(py - pos[1], px - pos[0]) - math.pi / 2
     return goal
-
-
-@dataclass(frozen=True)
-class EpisodeConfig:
-    s_frontal: float = 0.0
-    s_lateral: float = 0.0
-    fade_s: float = 67.0
-    hold_s: float = 33.0
-    duration_s: float | None = None   # default fade_s + hold_s
-    params: Mapping[str, float] = field(default_factory=dict)  # absolute targets; others default
-    switches: FeedbackSwitches = FeedbackSwitches()
-    heading_goal: HeadingGoal | None = None  # default: straight ahead (0)
-    physics_hz: float = 500.0
-    solver_iterations: int = 50
-    rigid_upper: bool = True
-    servo: ServoModel = ServoModel()
-    noise: Noise = Noise()
-    gui: bool = False
-    # Parameter targets as a function of the slopes the robot faces, (s_frontal, s_lateral) ->
-    # absolute values by name; when given it replaces `params`, re-queried every ADAPT_STEPS
-    # control steps with the slopes seen along the current heading (Fig. 5.18's pivot walk).
-    adapt: Callable[[float, float], Mapping[str, float]] | None = None
-    engine: str = "pybullet"  # the physics engine behind the simulation facade (simulation.ENGINES)
-
-    def __post_init__(self) -> None:
-        check_engine(self.engine)
-
-    @property
-    def duration(self) -> float:
-        return self.fade_s + self.hold_s if self.duration_s is None else self.duration_s
 
 
 @dataclass(frozen=True)
@@ -163,9 +121,6 @@ class Episode:
     episodes can take turns in one process; `run` is the whole of it."""
 
     def __init__(self, config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = None):
-        unknown = set(config.params) - set(DEFAULTS)
-        if unknown:
-            raise ValueError(f"unknown controller parameters: {sorted(unknown)}")
         self._wall0 = time.perf_counter()
         self.config, self.on_step = config, on_step
         self._goal = config.heading_goal or constant_heading(0.0)
@@ -218,7 +173,7 @@ class Episode:
         if step == self.n_steps:
             self.done = True
             return False
-        fraction = min(1.0, t / c.fade_s) if c.fade_s > 0 else 1.0
+        fraction = c.fade_fraction(t)
         velocities = self.walker.control(t, fraction, sensed, goal)
         t2 = time.perf_counter()
         prof["controller"] += t2 - t1

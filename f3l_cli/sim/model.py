@@ -6,9 +6,12 @@
 
 from __future__ import annotations
 
+from importlib import resources
 from pathlib import Path
 
-ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
+# The data package f3l_cli.robots: the top-level robots/ folder of a checkout, or the wheel's copy.
+# An installed package is a folder of files, and the engines load a model by its path.
+ROBOTS_DIR = Path(str(resources.files("f3l_cli.robots")))
 URDF_FULL = ROBOTS_DIR / "darwin_op.urdf"
 URDF_RIGID_UPPER = ROBOTS_DIR / "darwin_op_rigid_upper.urdf"
 MJCF_FULL = ROBOTS_DIR / "darwin_op.xml"

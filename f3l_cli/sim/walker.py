@@ -1,15 +1,14 @@
 """The walker: from one control step's sensor readings to servo velocity commands.
 
-Pure (no physics engine): the slopes' and parameters' fade, sensor and actuator noise, the
-feedbacks of section 5.2, the CPG controller and the Webots-like servo. The episode loop feeds it
-`Sensed` records and hands its commands to the simulation facade.
+Pure (no physics engine): the parameters' blend at the episode's fade, sensor and actuator noise,
+the feedbacks of section 5.2, the CPG controller and the Webots-like servo. The episode loop feeds
+it `Sensed` records and hands its commands to the simulation facade.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -17,12 +16,10 @@ from f3l_cli.sim import feedback
 from f3l_cli.sim.controller import CpgController
 from f3l_cli.sim.cost import CONTROL_DT
 from f3l_cli.sim.defaults import DEFAULTS
+from f3l_cli.sim.episode_config import EpisodeConfig
 from f3l_cli.sim.feedback import PadForces
 from f3l_cli.sim.joint_map import servo_targets
 from f3l_cli.sim.simulation import Sensed
-
-if TYPE_CHECKING:
-    from f3l_cli.sim.episode import EpisodeConfig
 
 START_S = 2.0  # the motions' amplitude ramps from 0 to 1 over the gait's first seconds
 ADAPT_STEPS = 15  # control steps (0.12 s) between queries of an adapting policy

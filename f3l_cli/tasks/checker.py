@@ -20,9 +20,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from f3l_cli.errors import TaskError
-from f3l_cli.execution.executor import TaskRef, cost_error, entry_point, generator
 from f3l_cli.tasks.protocol import build_task
-from f3l_cli.tasks.registry import add_search_path, task_class
+from f3l_cli.tasks.registry import TaskRef, add_search_path, task_class
+from f3l_cli.tasks.rollout import cost_error, entry_point, generator
 
 CHECK_SEED = 12345  # root of the generators the checks hand the task
 

@@ -1,6 +1,7 @@
 """The chapter-5 task: the cost of walking on a slope (s_frontal, s_lateral) with 12 gait parameters.
 
-Cheap to construct and to pickle (it holds only options); the physics engine (`engine`:
+Cheap to construct and to pickle (it holds its options and the episode settings they make,
+checked by `EpisodeConfig`, where their defaults come from too); the physics engine (`engine`:
 PyBullet, the default, or MuJoCo) is loaded on the first `cost` call, one simulation per process,
 and every rollout starts from a reset world, so a cost does not depend on what the process
 simulated before.
@@ -15,13 +16,19 @@ episode's noise seed itself, as `f3l walk --noise-seed` is.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
 from f3l_cli.errors import InputError
-from f3l_cli.sim.cost import physics_substeps
 from f3l_cli.sim.defaults import DEFAULTS, GAIT_PARAMETERS
-from f3l_cli.sim.simulation import check_engine
+from f3l_cli.sim.episode_config import EpisodeConfig, Noise, named_as
+from f3l_cli.sim.feedback import FeedbackSwitches
+
+EPISODE = EpisodeConfig()  # the episode settings' defaults, which the options share
+#: the option that sets an episode setting of another name, for the errors that name it
+OPTION_NAMES = {"noise.imu_rad": "imu_noise", "noise.fsr_n": "fsr_noise", "noise.servo_rad": "servo_noise",
+                "noise.seed": "seed"}
 
 
 class DarwinSlopes:
@@ -31,59 +38,50 @@ class DarwinSlopes:
     parameters = {name: DEFAULTS[name] for name in GAIT_PARAMETERS}
     units = {"s_frontal": "rad", "s_lateral": "rad", **{name: "deg" for name in GAIT_PARAMETERS}}
 
-    def __init__(self, *, fade_s: float = 67.0, hold_s: float = 33.0, ankle_feedback: bool = True,
-                 direction_feedback: bool = True, physics_hz: float = 500.0,
-                 solver_iterations: int = 50, imu_noise: float = 0.0, fsr_noise: float = 0.0,
-                 servo_noise: float = 0.0, seed: int = 0, normalized_cost: bool = False,
-                 fall_cost: float | None = None, fall_penalty: float = 0.0, engine: str = "pybullet"):
-        for name, value in (("fade_s", fade_s), ("hold_s", hold_s)):
-            if not math.isfinite(value) or value < 0:
-                raise InputError(f"{name} must be a finite number of seconds ≥ 0, got {value}")
-        if fade_s + hold_s < 1.0:
+    def __init__(self, *, fade_s: float = EPISODE.fade_s, hold_s: float = EPISODE.hold_s,
+                 ankle_feedback: bool = EPISODE.switches.ankle_pitch,
+                 direction_feedback: bool = EPISODE.switches.direction, physics_hz: float = EPISODE.physics_hz,
+                 solver_iterations: int = EPISODE.solver_iterations, imu_noise: float = EPISODE.noise.imu_rad,
+                 fsr_noise: float = EPISODE.noise.fsr_n, servo_noise: float = EPISODE.noise.servo_rad,
+                 seed: int = EPISODE.noise.seed, normalized_cost: bool = False, fall_cost: float | None = None,
+                 fall_penalty: float = 0.0, engine: str = EPISODE.engine):
+        with named_as(OPTION_NAMES):
+            #: every rollout's episode, but for its slopes, parameters and noise seed
+            self.episode = replace(
+                EPISODE, fade_s=fade_s, hold_s=hold_s, physics_hz=physics_hz,
+                solver_iterations=int(solver_iterations), engine=engine,
+                switches=FeedbackSwitches(ankle_pitch=bool(ankle_feedback), ankle_roll=bool(ankle_feedback),
+                                          direction=bool(direction_feedback)),
+                noise=Noise(imu_rad=imu_noise, fsr_n=fsr_noise, servo_rad=servo_noise))
+        e = self.episode
+        if e.fade_s + e.hold_s < 1.0:
             raise InputError("fade_s + hold_s must be at least 1 s (one reward cycle is 0.96 s)")
-        physics_substeps(physics_hz)
-        check_engine(engine)
-        if int(solver_iterations) < 1:
-            raise InputError(f"solver_iterations must be ≥ 1, got {solver_iterations}")
-        for name, value in (("imu_noise", imu_noise), ("fsr_noise", fsr_noise), ("servo_noise", servo_noise)):
-            if not math.isfinite(value) or value < 0:
-                raise InputError(f"{name} must be a standard deviation ≥ 0, got {value}")
         if fall_cost is not None and not (isinstance(fall_cost, (int, float)) and math.isfinite(fall_cost)
                                           and fall_cost > 0):
             raise InputError(f"fall_cost must be a cost > 0 (or null: the thesis' rule), got {fall_cost!r}")
         if not (isinstance(fall_penalty, (int, float)) and math.isfinite(fall_penalty) and fall_penalty >= 0):
             raise InputError(f"fall_penalty must be a cost ≥ 0 added to a fall's cost, got {fall_penalty!r}")
-        self.options = dict(fade_s=float(fade_s), hold_s=float(hold_s), ankle_feedback=bool(ankle_feedback),
-                            direction_feedback=bool(direction_feedback), physics_hz=float(physics_hz),
-                            solver_iterations=int(solver_iterations), imu_noise=float(imu_noise),
-                            fsr_noise=float(fsr_noise), servo_noise=float(servo_noise), seed=int(seed),
+        self.options = dict(fade_s=e.fade_s, hold_s=e.hold_s, ankle_feedback=e.switches.ankle_pitch,
+                            direction_feedback=e.switches.direction, physics_hz=e.physics_hz,
+                            solver_iterations=e.solver_iterations, imu_noise=e.noise.imu_rad,
+                            fsr_noise=e.noise.fsr_n, servo_noise=e.noise.servo_rad, seed=int(seed),
                             normalized_cost=bool(normalized_cost),
                             fall_cost=None if fall_cost is None else float(fall_cost),
-                            fall_penalty=float(fall_penalty), engine=engine)
+                            fall_penalty=float(fall_penalty), engine=e.engine)
 
-    def config(self, state, params, rng: np.random.Generator | None = None):
+    def config(self, state, params, rng: np.random.Generator | None = None) -> EpisodeConfig:
         """The episode for one rollout (validated): the slopes, the absolute parameters, the noise."""
-        from f3l_cli.sim.episode import EpisodeConfig, Noise
-        from f3l_cli.sim.feedback import FeedbackSwitches
-
         state = np.asarray(state, float)
         params = np.asarray(params, float)
-        if state.shape != (len(self.state_space),) or not np.all(np.isfinite(state)):
-            raise InputError(f"state must be {len(self.state_space)} finite numbers "
-                             f"{tuple(self.state_space)}, got {state.tolist()}")
-        if params.shape != (len(self.parameters),) or not np.all(np.isfinite(params)):
-            raise InputError(f"params must be {len(self.parameters)} finite numbers, got shape {params.shape}")
-        if np.any(np.abs(state) >= 1.0):
-            raise InputError(f"slopes are in radians and must be within ±1, got {state.tolist()}")
-        o = self.options
-        return EpisodeConfig(
-            s_frontal=float(state[0]), s_lateral=float(state[1]), fade_s=o["fade_s"], hold_s=o["hold_s"],
-            params=dict(zip(self.parameters, params.tolist())),
-            switches=FeedbackSwitches(ankle_pitch=o["ankle_feedback"], ankle_roll=o["ankle_feedback"],
-                                      direction=o["direction_feedback"]),
-            physics_hz=o["physics_hz"], solver_iterations=o["solver_iterations"], engine=o["engine"],
-            noise=Noise(imu_rad=o["imu_noise"], fsr_n=o["fsr_noise"], servo_rad=o["servo_noise"],
-                        seed=self.noise_seed(rng)))
+        if state.shape != (len(self.state_space),):
+            raise InputError(f"state must be {len(self.state_space)} numbers {tuple(self.state_space)}, "
+                             f"got {state.tolist()}")
+        if params.shape != (len(self.parameters),):
+            raise InputError(f"params must be {len(self.parameters)} numbers, got shape {params.shape}")
+        with named_as(OPTION_NAMES):
+            return replace(self.episode, s_frontal=float(state[0]), s_lateral=float(state[1]),
+                           params=dict(zip(self.parameters, params.tolist())),
+                           noise=replace(self.episode.noise, seed=self.noise_seed(rng)))
 
     def noise_seed(self, rng: np.random.Generator | None = None) -> int:
         """The episode's noise seed: drawn from the rollout's generator, offset by the ``seed``

@@ -8,10 +8,11 @@ from __future__ import annotations
 
 import importlib
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 from f3l_cli.errors import TaskError
-from f3l_cli.tasks.protocol import check_task_class
+from f3l_cli.tasks.protocol import build_task, check_task_class
 
 BUILTIN = {
     "landscape": "f3l_cli.tasks.chapter3:ArtificialLandscape",
@@ -60,3 +61,16 @@ def task_class(performer: str) -> type:
         raise TaskError(f"task {performer!r} is not a class")
     check_task_class(cls, performer)
     return cls
+
+
+@dataclass(frozen=True)
+class TaskRef:
+    """How a worker rebuilds the task: plain strings and JSON-like options."""
+
+    performer: str
+    options: dict
+    search_path: tuple[str, ...] = ()
+
+    def build(self):
+        add_search_path(*self.search_path)
+        return build_task(task_class(self.performer), dict(self.options), self.performer)

@@ -9,7 +9,15 @@ import numpy as np
 import pytest
 
 from f3l_cli.bench.chapter3 import run_benchmark
-from f3l_cli.tasks.chapter3 import ArtificialLandscape, Bivariate, TriangularWave, beale, booth, goldstein_price, landscape_weights
+from f3l_cli.tasks.chapter3 import (
+    ArtificialLandscape,
+    Bivariate,
+    TriangularWave,
+    beale,
+    booth,
+    goldstein_price,
+    landscape_weights,
+)
 
 
 def test_landscape_functions_have_their_published_minima():

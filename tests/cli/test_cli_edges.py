@@ -20,19 +20,9 @@ def f3l(*args, cwd=None, env=None):
                           env=env or ENV)
 
 
-def one_error_line(proc, *fragments):
-    assert proc.returncode != 0
-    assert "Traceback" not in proc.stderr, proc.stderr
-    errors = [line for line in proc.stderr.splitlines() if line.startswith("error: ")]
-    assert len(errors) == 1, proc.stderr
-    for fragment in fragments:
-        assert fragment in errors[0], errors[0]
-    return errors[0]
-
-
 # -- 4. `f3l walk` checks every output before it simulates ----------------------------------------
 @pytest.mark.parametrize("flag", ["--json", "--plot", "--record"])
-def test_walk_refuses_an_output_it_cannot_write_before_walking(flag, tmp_path):
+def test_walk_refuses_an_output_it_cannot_write_before_walking(flag, tmp_path, one_error_line):
     name = {"--json": "x.json", "--plot": "x.png", "--record": "x.mcap"}[flag]
     (tmp_path / "a_file").write_text("")
     (tmp_path / name).mkdir()
@@ -45,12 +35,12 @@ def test_walk_refuses_an_output_it_cannot_write_before_walking(flag, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["a_file", name])
 
 
-def test_walk_refuses_two_outputs_in_one_file(tmp_path):
+def test_walk_refuses_two_outputs_in_one_file(tmp_path, one_error_line):
     one_error_line(f3l("walk", "--duration", "1", "--json", "w.json", "--record", "w.json", cwd=tmp_path),
                    "must name different files")
 
 
-def test_walk_gui_without_a_display_says_so(tmp_path):
+def test_walk_gui_without_a_display_says_so(tmp_path, one_error_line):
     env = {k: v for k, v in ENV.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     done = f3l("walk", "--gui", "--duration", "1", cwd=tmp_path, env=env)
     assert done.returncode == 2
@@ -58,20 +48,20 @@ def test_walk_gui_without_a_display_says_so(tmp_path):
 
 
 # -- 9. messages that name the right culprit -------------------------------------------------------
-def test_setting_a_key_of_a_step_the_file_lacks_is_refused_naming_the_option():
+def test_setting_a_key_of_a_step_the_file_lacks_is_refused_naming_the_option(one_error_line):
     line = one_error_line(f3l("validate", STRUCTURE, "--set", "steps.9.settings.samplesToStop=3"),
                           "--set steps.9.settings.samplesToStop=3", "no step '9'", "steps: 1, 2, 3, 4, 5, 6")
     assert ".yaml:" not in line  # not the file's line 8
 
 
-def test_a_bad_seed_is_blamed_on_the_option_not_the_yaml(tmp_path):
+def test_a_bad_seed_is_blamed_on_the_option_not_the_yaml(tmp_path, one_error_line):
     line = one_error_line(f3l("run", STRUCTURE, "--seed", "-1", "--run-dir", tmp_path / "run"),
                           "--seed -1", "greater than or equal to 0")
     assert ".yaml" not in line and not (tmp_path / "run").exists()
 
 
 @pytest.mark.parametrize("how", ["file", "--set"])
-def test_a_yaml_boolean_where_a_number_belongs_says_how_it_was_read(how, tmp_path):
+def test_a_yaml_boolean_where_a_number_belongs_says_how_it_was_read(how, tmp_path, one_error_line):
     if how == "file":
         path = tmp_path / "s.yaml"
         path.write_text(STRUCTURE.read_text().replace("samplesToStop: 240", "samplesToStop: no"))
@@ -100,7 +90,7 @@ class Negative:
 
 @pytest.mark.parametrize("task, message", [("Text", "task returned ndarray array('0.5'"),
                                            ("Negative", "costs must be > 0 to learn from")])
-def test_a_task_returning_no_usable_cost_is_refused_with_why(task, message, tmp_path):
+def test_a_task_returning_no_usable_cost_is_refused_with_why(task, message, tmp_path, one_error_line):
     (tmp_path / "tasks.py").write_text(TASKS)
     done = f3l("check-task", f"tasks:{task}", cwd=tmp_path)
     one_error_line(done, "checks failed (cost)")

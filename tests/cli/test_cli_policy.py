@@ -54,7 +54,9 @@ def finished(tmp_path_factory):
 
 def test_export_round_trips_the_final_policy_without_the_run_directory(finished, tmp_path):
     import shutil
-    from f3l_cli.f3l.runner import mix_offsets, policy as run_primitives
+
+    from f3l_cli.runs.runner import mix_offsets
+    from f3l_cli.runs.runner import policy as run_primitives
     work, run = finished
     copy = tmp_path / "run"
     shutil.copytree(run, copy)

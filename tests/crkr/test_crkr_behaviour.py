@@ -7,7 +7,7 @@ import pytest
 
 from f3l_cli.crkr import CrKR, CrKRPlusPlus, UnitSettings
 from f3l_cli.crkr.standardization import standardized_cost
-from f3l_cli.errors import InputError, SettingsError
+from f3l_cli.errors import InputError, SettingsError, StoredFileError
 
 C_A = [9.3, 10.3, 9.7, 10.9, 9.8]
 C_B = [10.001, 9.9997, 10.0035, 10.004, 9.998]
@@ -122,7 +122,7 @@ def test_saved_unit_continues_bit_identically(tmp_path, cls):
 def test_state_of_another_version_is_refused():
     arrays, meta = CrKRPlusPlus(UnitSettings(), seed=0).state_dict()
     meta["version"] = 99
-    with pytest.raises(InputError, match="version 99"):
+    with pytest.raises(StoredFileError, match="version 99"):
         CrKRPlusPlus.from_state_dict(arrays, meta)
 
 

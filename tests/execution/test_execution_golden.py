@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from f3l_cli.f3l.runner import fingerprints
+from f3l_cli.runs.runner import fingerprints
 from f3l_cli.runs.session import load_plan, start
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -87,11 +87,12 @@ def test_an_actor_killed_mid_run_is_replaced_and_changes_nothing(local_ray, tmp_
 
 def test_a_hanging_rollout_on_ray_is_stopped(local_ray, tmp_path, tools):
     structure = tools.write_structure(tmp_path / "user", samples=30, options="{hang_above: 0.85}")
+    # 2 s: far beyond a normal rollout even on a loaded machine (0.4 s failed them under load)
     _run(structure, tmp_path / "ray", "ray",
-         overrides=("defaults.batchSize=4", "defaults.rolloutTimeout=0.4", "defaults.testEvery=0"))
+         overrides=("defaults.batchSize=4", "defaults.rolloutTimeout=2", "defaults.testEvery=0"))
     recorded = tools.rollouts(tmp_path / "ray").values()
     hung = [m for m in recorded if m["state"]["s"] > 0.85]
-    assert hung and all(m["status"] == "failed" and "exceeded rolloutTimeout=0.4 s" in m["error"] for m in hung)
+    assert hung and all(m["status"] == "failed" and "exceeded rolloutTimeout=2 s" in m["error"] for m in hung)
     assert all(m["status"] != "failed" for m in recorded if m["state"]["s"] <= 0.85)
 
 

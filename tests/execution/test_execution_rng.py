@@ -9,9 +9,9 @@ import time
 
 import numpy as np
 
-from f3l_cli.execution.executor import generator
 from f3l_cli.f3l.step import TASK_STREAM, TEST_STREAM, task_seed
 from f3l_cli.runs.session import start
+from f3l_cli.tasks.rollout import generator
 
 
 def _draws(tools, run_dir):

@@ -3,13 +3,14 @@
 import numpy as np
 
 from f3l_cli.crkr import CrKRPlusPlus, UnitSettings
+from f3l_cli.f3l.compiler import compile_source
 from f3l_cli.f3l.mix import combine_outputs, oplus
 from f3l_cli.f3l.operations import branch, merge, new_unit
+from f3l_cli.f3l.plan import Learned
 from f3l_cli.f3l.primitive import Primitive
 from f3l_cli.f3l.step import StepRun, TaskFrame
-from f3l_cli.f3l.structure import Learned, compile_source
 from f3l_cli.f3l.yaml_source import load_text
-from f3l_cli.execution.executor import evaluate
+from f3l_cli.tasks.rollout import evaluate
 from f3l_cli.tasks.synthetic_robot import SyntheticRobot
 
 STATES = ("s_frontal", "s_lateral")
@@ -154,7 +155,7 @@ def test_failed_rollouts_train_nobody():
     step = plan.step("1")
     run = StepRun(plan, step, {}, TaskFrame(plan))
     batch = run.ask()
-    from f3l_cli.execution.executor import Outcome
+    from f3l_cli.tasks.rollout import Outcome
     before = run.units[0].state_dict()
     records = run.tell(batch, [Outcome(None, "task returned a non-finite cost (nan)", 0.0)])
     after = run.units[0].state_dict()

@@ -5,7 +5,7 @@ from pathlib import Path
 import pytest
 
 from f3l_cli.f3l import graph
-from f3l_cli.f3l.structure import compile_file
+from f3l_cli.f3l.compiler import compile_file
 
 SHIPPED = sorted((Path(__file__).parents[2] / "learning_structures").glob("*.yaml"))
 

@@ -5,7 +5,7 @@ import textwrap
 import pytest
 
 from f3l_cli.errors import StructureError
-from f3l_cli.f3l.structure import compile_source
+from f3l_cli.f3l.compiler import compile_source
 from f3l_cli.f3l.yaml_source import load_text
 
 GOOD = """\

@@ -1,6 +1,5 @@
 """The MCAP layer: round trips, salvage of torn files, rebuild for resume, bad input."""
 
-import os
 import signal
 import subprocess
 import sys
@@ -10,8 +9,7 @@ import pytest
 from mcap.reader import make_reader
 
 from f3l_cli.errors import RecordingError
-from f3l_cli.recording.mcap_io import (McapLog, foxglove_time, read_attachments, read_messages,
-                                       read_metadata, salvage, scan_report)
+from f3l_cli.recording.mcap_io import McapLog, foxglove_time, read_attachments, read_messages, read_metadata, salvage, scan_report
 
 SCHEMA = {"type": "object", "properties": {"i": {"type": "integer"}}}
 

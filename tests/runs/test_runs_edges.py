@@ -35,15 +35,6 @@ def inspect(run_dir) -> dict:
     return json.loads(proc.stdout)
 
 
-def one_error_line(proc, *fragments):
-    assert "Traceback" not in proc.stderr, proc.stderr
-    errors = [line for line in proc.stderr.splitlines() if line.startswith("error: ")]
-    assert len(errors) == 1, proc.stderr
-    for fragment in fragments:
-        assert fragment in errors[0], errors[0]
-    return errors[0]
-
-
 @pytest.fixture(scope="module")
 def finished(tmp_path_factory):
     run_dir = tmp_path_factory.mktemp("done") / "run"
@@ -73,7 +64,7 @@ def cut(path: Path, fraction: float) -> None:
     (["s_frontal=-0.1:0.1:300", "s_lateral=-0.1:0.1:300"], "300 x 300 cells = 90000"),
     (["s_frontal=0:0.1:2", "s_frontal=0:0.1:3"], "s_frontal is given twice"),
     (["s_frontal=-0.1:0.1:1"], "N=1 is a single point, but LO and HI differ")])
-def test_an_evaluation_grid_that_cannot_be_meant_is_refused_at_once(finished, grid, message):
+def test_an_evaluation_grid_that_cannot_be_meant_is_refused_at_once(finished, grid, message, one_error_line):
     proc = f3l("evaluate", finished, *[a for g in grid for a in ("--grid", g)])
     assert proc.returncode == 2
     one_error_line(proc, message)
@@ -108,7 +99,7 @@ def test_a_whole_recording_says_it_holds_every_rollout(finished):
 
 
 # -- 3. damaged checkpoints and results: named, with what to do ------------------------------------
-def test_a_damaged_checkpoint_is_named_with_what_to_do(finished, tmp_path):
+def test_a_damaged_checkpoint_is_named_with_what_to_do(finished, tmp_path, one_error_line):
     run_dir = interrupted_copy(finished, tmp_path, redo="3")
     (run_dir / "steps" / "3").mkdir()  # step 3 in progress: its checkpoint, torn
     shutil.copy(finished / "steps" / "3" / "checkpoint.npz", run_dir / "steps" / "3" / "checkpoint.npz")
@@ -134,7 +125,7 @@ def test_a_result_that_lost_its_step_json_is_redone(finished, tmp_path):
     assert inspect(run_dir)["primitives"] == inspect(finished)["primitives"]
 
 
-def test_a_damaged_result_is_named_by_evaluate_and_inspect(finished, tmp_path):
+def test_a_damaged_result_is_named_by_evaluate_and_inspect(finished, tmp_path, one_error_line):
     run_dir = tmp_path / "run"
     shutil.copytree(finished, run_dir)
     cut(run_dir / "steps" / "1" / "result" / "frontal.npz", 0.5)
@@ -143,7 +134,7 @@ def test_a_damaged_result_is_named_by_evaluate_and_inspect(finished, tmp_path):
                    "frontal.npz: damaged", "redoes step 1")
 
 
-def test_an_edited_run_json_is_named_not_the_package(finished, tmp_path):
+def test_an_edited_run_json_is_named_not_the_package(finished, tmp_path, one_error_line):
     run_dir = interrupted_copy(finished, tmp_path)
     info = json.loads((run_dir / "run.json").read_text())
     (run_dir / "run.json").write_text(json.dumps({**info, "seed": 8}))
@@ -153,7 +144,7 @@ def test_an_edited_run_json_is_named_not_the_package(finished, tmp_path):
 
 
 # -- 5. a second Ctrl-C: stopped at once, and INTERRUPTED ------------------------------------------
-def test_a_second_ctrl_c_stops_at_once_and_the_run_resumes(tmp_path):
+def test_a_second_ctrl_c_stops_at_once_and_the_run_resumes(tmp_path, one_error_line):
     run_dir = tmp_path / "run"
     slow = ["--set", "task.options.busy_ms=400", "--set", "defaults.checkpointEvery=2", *QUICK]
     proc = subprocess.Popen([*F3L, "run", str(STRUCTURE), "--run-dir", str(run_dir), *slow],
@@ -235,7 +226,7 @@ def simulate(state):
 '''
 
 
-def test_a_failing_tasks_traceback_is_kept(tmp_path):
+def test_a_failing_tasks_traceback_is_kept(tmp_path, one_error_line):
     (tmp_path / "breaks.py").write_text(FAULTY)
     (tmp_path / "s.yaml").write_text('task: {performer: "breaks:Breaks"}\nprimitives: {p: {states: [s], '
                                      'parameters: [g]}}\ndefaults: {maxFailedRollouts: 2}\nsteps: {"1": {learn: [p]}}\n')
@@ -289,7 +280,7 @@ def test_a_second_evaluation_keeps_the_first_and_reports_carry_units_and_context
         assert shown in page
 
 
-def test_a_full_disk_leaves_the_earlier_report_whole_and_no_torn_one(finished, tmp_path):
+def test_a_full_disk_leaves_the_earlier_report_whole_and_no_torn_one(finished, tmp_path, one_error_line):
     import resource
     run_dir = tmp_path / "run"
     shutil.copytree(finished, run_dir)

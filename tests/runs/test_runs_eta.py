@@ -4,7 +4,7 @@ from types import SimpleNamespace
 
 import pytest
 
-from f3l_cli.f3l.structure import compile_source
+from f3l_cli.f3l.compiler import compile_source
 from f3l_cli.f3l.yaml_source import load_text
 from f3l_cli.runs.progress import StepProgress, rollouts_left
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from f3l_cli.errors import RunDirError
-from f3l_cli.f3l.primitive import read_npz, write_npz
+from f3l_cli.storage import read_npz, write_npz
 from f3l_cli.runs.rundir import RunDir
 
 STRUCTURE = Path(__file__).parent / "structure_small.yaml"

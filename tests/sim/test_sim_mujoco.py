@@ -96,7 +96,7 @@ def test_both_engines_place_every_link_at_the_same_spot(rigid_upper):
         frames = {child: (np.array(pos), np.array(orn)) for _, child, pos, orn in sim.link_transforms()}
         s = sim.sense()
         poses[engine] = frames, s.torso_pos, s.torso_orn, s.imu.rpy, s.tilt, tuple(sim.joint_names)
-    (fb, pb, ob, rb, tb, nb), (fm, pm, om, rm, tm, nm) = poses["pybullet"], poses["mujoco"]
+    (fb, pb, _ob, rb, tb, nb), (fm, pm, _om, rm, tm, nm) = poses["pybullet"], poses["mujoco"]
     assert set(nb) == set(nm) and set(fb) == set(fm) and len(fm) == 29
     for link, (pos, orn) in fb.items():
         np.testing.assert_allclose(fm[link][0], pos, atol=1e-6, err_msg=link)

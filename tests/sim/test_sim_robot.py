@@ -99,7 +99,7 @@ def standing():
     lo, hi = (np.array([robot.joint_limits[n][i] for n in robot.joint_names]) for i in (0, 1))
     servo = ServoModel()
     heights, tilts = [], []
-    for step in range(1250):
+    for _ in range(1250):
         robot.command_velocities(servo.velocities(target, robot.joint_angles(), lo, hi), servo.max_torque)
         for _ in range(4):
             p.stepSimulation(physicsClientId=robot.cid)

@@ -8,10 +8,10 @@ import json
 
 import numpy as np
 
-from f3l_cli.execution.executor import generator
 from f3l_cli.reports.evaluate import cell_seed, evaluate
 from f3l_cli.runs.session import start
 from f3l_cli.tasks.darwin_slopes import DarwinSlopes
+from f3l_cli.tasks.rollout import generator
 
 SHORT = dict(fade_s=1.0, hold_s=0.5)
 NOISE = dict(servo_noise=0.03, imu_noise=0.01)

@@ -31,7 +31,7 @@ def test_darwin_is_registered_lazily_with_the_same_names():
 def test_registry_import_is_lazy():
     import subprocess
     import sys
-    code = "import sys, f3l_cli.tasks.registry, f3l_cli.f3l.structure; print('pybullet' in sys.modules)"
+    code = "import sys, f3l_cli.tasks.registry, f3l_cli.f3l.compiler; print('pybullet' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "False"
 

@@ -13,7 +13,6 @@ write the same primitive, independent branches give the same result whatever ord
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -21,126 +20,16 @@ import numpy as np
 from pydantic import ValidationError
 
 from f3l_cli.crkr import UnitSettings
-from f3l_cli.crkr.learners import DEFAULT_LEARNER
-from f3l_cli.crkr.linear_gaussian import PeerSettings
 from f3l_cli.errors import SettingsError, StructureError, TaskError
+from f3l_cli.f3l.graph import Cycle, ancestry, topological_order
 from f3l_cli.f3l.learner_settings import unit_learner
-from f3l_cli.f3l.schema import (FRAMEWORK_UNIT_KEYS, LEARNER_KEYS, STEP_SETTING_KEYS, StepSettings,
-                                StepSpec, StructureSpec)
-from f3l_cli.f3l.yaml_source import Source, key_path, load_file, load_text
+from f3l_cli.f3l.mix import combining_function
+from f3l_cli.f3l.overrides import apply_overrides
+from f3l_cli.f3l.plan import ZERO, BranchStep, Learned, LearnStep, MergeStep, Plan, Signature, Step
+from f3l_cli.f3l.schema import FRAMEWORK_UNIT_KEYS, LEARNER_KEYS, STEP_SETTING_KEYS, StepSettings, StepSpec, StructureSpec
+from f3l_cli.f3l.yaml_source import Source, key_path, load_file
 from f3l_cli.tasks.protocol import build_task
 from f3l_cli.tasks.registry import add_search_path, task_class
-
-ZERO = "zero"
-
-
-@dataclass(frozen=True)
-class Signature:
-    """Which states a primitive reads and which parameters it writes (indices into the plan)."""
-
-    states: tuple[int, ...]
-    parameters: tuple[int, ...]
-
-
-@dataclass(frozen=True)
-class Learned:
-    """One unit of a learning step: its primitive, where it starts, its settings, its hints, its learner."""
-
-    primitive: str
-    source: str | None  # step id whose version it continues; None = from zero
-    settings: UnitSettings | PeerSettings  # the learner's own settings
-    hints: tuple[np.ndarray, np.ndarray, np.ndarray] | None  # states, outputs, costs
-    learner: str = DEFAULT_LEARNER
-
-
-@dataclass(frozen=True)
-class StepPlan:
-    id: str
-    kind: str  # "learn", "branch" or "merge"
-    after: tuple[str, ...]
-    ancestors: frozenset[str]
-    learn: tuple[Learned, ...] = ()
-    fixed: tuple[tuple[str, str], ...] = ()  # (primitive, step id of its version)
-    ranges: tuple[tuple[float, float], ...] = ()  # per plan state; low == high pins it
-    settings: StepSettings = field(default_factory=StepSettings)
-    inputs: tuple[tuple[str, str], ...] = ()  # branch/merge: (primitive, version step id)
-    outputs: tuple[str, ...] = ()  # primitives this step writes
-    columns: dict[str, tuple[int, ...]] = field(default_factory=dict)  # branch: output -> source columns
-    combine: str = "oplus"  # merge / learn: the combining function
-
-    @property
-    def mix(self) -> tuple[tuple[str, str | None], ...]:
-        """(primitive, version) pairs of the step's mix; learned ones at their starting version."""
-        return tuple((u.primitive, u.source) for u in self.learn) + self.fixed
-
-
-@dataclass(frozen=True)
-class Plan:
-    """A checked structure: everything the runner needs, nothing it has to look up again."""
-
-    name: str
-    seed: int
-    performer: str
-    task_options: dict
-    states: tuple[str, ...]
-    parameters: tuple[str, ...]
-    space: tuple[tuple[float, float], ...]  # per plan state
-    task_states: tuple[str, ...]  # the task's own order
-    task_space: tuple[tuple[float, float], ...]  # per task state
-    task_parameters: tuple[str, ...]
-    task_defaults: tuple[float, ...]
-    primitives: dict[str, Signature]
-    combine: str
-    steps: tuple[StepPlan, ...]  # topological, ties in file order
-    result: tuple[tuple[str, str], ...]  # (primitive, version step id)
-    search_path: tuple[str, ...] = ()  # where module:Name references are imported from
-    evaluation_options: dict = field(default_factory=dict)  # task options for `f3l evaluate`
-    evaluation_grid: tuple[str, ...] = ()  # VAR=LO:HI:N specs for `f3l evaluate`
-
-    def step(self, step_id: str) -> StepPlan:
-        for s in self.steps:
-            if s.id == step_id:
-                return s
-        raise StructureError(f"no step {step_id!r}; steps: {', '.join(s.id for s in self.steps)}")
-
-    def resolved(self) -> dict:
-        """The structure with every default filled in (what the run directory stores)."""
-        def rng(r):
-            return r[0] if r[0] == r[1] else [r[0], r[1]]
-        steps = {}
-        for s in self.steps:
-            entry: dict[str, Any] = {"kind": s.kind, "after": list(s.after)}
-            if s.kind == "learn":
-                entry["learn"] = {u.primitive: {"from": u.source or ZERO, "settings": u.settings.camel(),
-                                                "hints": 0 if u.hints is None else int(len(u.hints[2])),
-                                                **({} if u.learner == DEFAULT_LEARNER else {"learner": u.learner})}
-                                  for u in s.learn}
-                entry["fixed"] = {p: v for p, v in s.fixed}
-                entry["ranges"] = {n: rng(r) for n, r in zip(self.states, s.ranges)}
-                entry["settings"] = s.settings.model_dump()
-                entry["combine"] = s.combine
-            else:
-                entry["inputs"] = {p: v for p, v in s.inputs}
-                entry["outputs"] = list(s.outputs)
-                if s.kind == "branch":
-                    entry["columns"] = {k: [self.parameters[self.primitives[s.inputs[0][0]].parameters[i]]
-                                            for i in v] for k, v in s.columns.items()}
-                else:
-                    entry["combine"] = s.combine
-            steps[s.id] = entry
-        return {
-            "name": self.name, "seed": self.seed,
-            "task": {"performer": self.performer, "options": self.task_options},
-            "states": list(self.states), "parameters": list(self.parameters),
-            "space": {n: list(r) for n, r in zip(self.states, self.space)},
-            "primitives": {n: {"states": [self.states[i] for i in sig.states],
-                               "parameters": [self.parameters[i] for i in sig.parameters]}
-                           for n, sig in self.primitives.items()},
-            "combine": self.combine, "steps": steps,
-            "result": {p: v for p, v in self.result},
-            **({"evaluation": {"options": self.evaluation_options, "grid": list(self.evaluation_grid)}}
-               if self.evaluation_options or self.evaluation_grid else {}),
-        }
 
 
 class _Problems:
@@ -161,7 +50,8 @@ class _Problems:
 
     def raise_if_any(self) -> None:
         if self.items:
-            head = self.items[0] if len(self.items) == 1 else f"{len(self.items)} problems in the structure:\n  " + "\n  ".join(self.items)
+            head = self.items[0] if len(self.items) == 1 else \
+                f"{len(self.items)} problems in the structure:\n  " + "\n  ".join(self.items)
             raise StructureError(head)
 
 
@@ -184,43 +74,6 @@ def _boolean_note(value: Any) -> str:
 def _loc_path(loc: tuple) -> tuple:
     # pydantic adds union branch names ("list[float]", "literal['all']") to locs; drop them
     return tuple(p for p in loc if not (isinstance(p, str) and ("[" in p or p in {"float", "int", "str"})))
-
-
-def apply_overrides(data: dict, assignments: list[str]) -> dict[tuple, str]:
-    """``--set a.b.c=value`` edits the parsed document in place; values parse as YAML. Returns
-    each key path set (or created) with the option that did it, so that problems found there
-    are reported against the command line. A step is added only whole (``--set
-    'steps.9={learn: [p], after: [8]}'``); a path through a step the file lacks is refused."""
-    placed: dict[tuple, str] = {}
-    for text in assignments:
-        key, sep, raw = text.partition("=")
-        if not sep or not key.strip():
-            raise StructureError(f"--set {text!r}: expected dotted.key=value")
-        value = load_text(raw or '""', f"--set {key}").data if raw.strip() else None
-        parts = key.strip().split(".")
-        # step ids may contain dots (5.1): join parts after 'steps' greedily to a known id
-        if parts[0] == "steps" and isinstance(data.get("steps"), dict) and len(parts) > 2:
-            for j in range(len(parts) - 1, 1, -1):
-                candidate = ".".join(parts[1:j])
-                if candidate in data["steps"]:
-                    parts = ["steps", candidate, *parts[j:]]
-                    break
-            else:
-                raise StructureError(f"--set {text}: the structure has no step {parts[1]!r} (steps: "
-                                     f"{', '.join(data['steps'])}); to add one, set it whole: "
-                                     f"--set 'steps.ID={{learn: [...], after: [...]}}'")
-        node = data
-        for i, part in enumerate(parts[:-1]):
-            if not isinstance(node, dict):
-                raise StructureError(f"--set {text!r}: {part!r} is not inside a mapping")
-            if part not in node:
-                placed.setdefault(tuple(parts[: i + 1]), f"--set {text}")
-            node = node.setdefault(part, {})
-        if not isinstance(node, dict):
-            raise StructureError(f"--set {text!r}: cannot set a key inside a non-mapping")
-        node[parts[-1]] = value
-        placed[tuple(parts)] = f"--set {text}"
-    return placed
 
 
 def compile_file(path: str | Path, overrides: list[str] = (), seed: int | None = None) -> Plan:
@@ -252,9 +105,13 @@ def compile_source(source: Source, overrides: list[str] = (), seed: int | None =
 
 
 class _Compiler:
+    """Compiles one structure; what it learns about the steps so far is kept on it."""
+
     def __init__(self, spec: StructureSpec, source: Source, problems: _Problems, search_path: tuple[str, ...]):
         self.spec, self.source, self.p, self.search_path = spec, source, problems, search_path
-        self._anc: dict[str, frozenset[str]] = {}  # step -> its ancestors, as steps are compiled
+        self.signatures: dict[str, Signature] = {}  # primitive -> its signature, declared or made by steps
+        self.ancestors: dict[str, frozenset[str]] = {}  # step -> the steps reachable by its 'after'
+        self.writers: dict[str, list[str]] = {}  # primitive -> the steps writing it, in compile order
         self._outputs: dict[str, tuple[str, ...]] = {}  # step -> primitives it writes
         self._composite: set[tuple[str, str]] = set()  # (primitive, step): merged, not learnable
 
@@ -295,19 +152,16 @@ class _Compiler:
         params = self._names(spec.parameters, task_params, ("parameters",), "parameter")
         space = tuple(tuple(float(b) for b in cls.state_space[s]) for s in states)
         self.states, self.params, self.space = states, params, space
-        signatures = self._declared_primitives()
+        self.signatures = self._declared_primitives()
         self.p.raise_if_any()
         order = self._order()
         self.p.raise_if_any()
-        ancestors = self._ancestors(order)
+        self.ancestors = ancestry(order, {sid: tuple(st.after) for sid, st in spec.steps.items()})
         self._check_combine(spec.combine, ("combine",))
-        writers: dict[str, list[str]] = {}
-        plans: list[StepPlan] = []
-        for sid in order:
-            plans.append(self._step(sid, spec.steps[sid], ancestors[sid], signatures, writers))
+        plans = [self._step(sid, spec.steps[sid]) for sid in order]
         self.p.raise_if_any()
-        self._check_writers(writers, ancestors)
-        mapped = {i for sig in signatures.values() for i in sig.parameters}
+        self._check_writers()
+        mapped = {i for sig in self.signatures.values() for i in sig.parameters}
         for i, name in enumerate(params):
             if i not in mapped:
                 self.p.add(("parameters", i) if spec.parameters else ("primitives",),
@@ -315,7 +169,7 @@ class _Compiler:
                            + ("leave it out of 'parameters'" if spec.parameters else
                               "list the learned parameters under 'parameters'")
                            + " (the others stay at the task's defaults)")
-        result = self._result(plans, writers)
+        result = self._result(plans)
         self.p.raise_if_any()
         return Plan(
             name=spec.name or Path(self.source.name).stem, seed=spec.seed,
@@ -325,7 +179,7 @@ class _Compiler:
             task_space=tuple(tuple(float(b) for b in cls.state_space[s]) for s in task_states),
             task_parameters=tuple(task_params),
             task_defaults=tuple(float(v) for v in cls.parameters.values()),
-            primitives=signatures, combine=spec.combine, steps=tuple(plans), result=result,
+            primitives=self.signatures, combine=spec.combine, steps=tuple(plans), result=result,
             search_path=tuple(self.search_path), evaluation_options=self._evaluation_options(cls),
             evaluation_grid=self._evaluation_grid())
 
@@ -395,85 +249,49 @@ class _Compiler:
                     self.p.add(("steps", sid, "after", i), "a step cannot come after itself")
         if self.p.items:
             return []
-        order, state = [], {}
-
-        def visit(sid: str, trail: list[str]) -> None:
-            if state.get(sid) == "done":
-                return
-            if state.get(sid) == "open":
-                cycle = trail[trail.index(sid):] + [sid]
-                self.p.add(("steps", sid, "after"), "cycle in 'after': " + " -> ".join(cycle))
-                raise _Cycle
-            state[sid] = "open"
-            for dep in steps[sid].after:
-                visit(dep, trail + [sid])
-            state[sid] = "done"
-            order.append(sid)
-
         try:
-            for sid in ids:
-                visit(sid, [])
-        except _Cycle:
+            return topological_order({sid: tuple(st.after) for sid, st in steps.items()})
+        except Cycle as cycle:
+            self.p.add(("steps", cycle.steps[0], "after"), "cycle in 'after': " + " -> ".join(cycle.steps))
             return []
-        # a stable topological order: Kahn's algorithm, ready steps in file order
-        pending = {sid: set(steps[sid].after) for sid in ids}
-        out = []
-        while pending:
-            ready = [sid for sid in ids if sid in pending and not pending[sid]]
-            for sid in ready:
-                out.append(sid)
-                del pending[sid]
-            for deps in pending.values():
-                deps.difference_update(ready)
-        return out
-
-    def _ancestors(self, order: list[str]) -> dict[str, frozenset[str]]:
-        out: dict[str, frozenset[str]] = {}
-        for sid in order:
-            acc = set()
-            for dep in self.spec.steps[sid].after:
-                acc |= {dep} | out[dep]
-            out[sid] = frozenset(acc)
-        return out
 
     # -- one step --------------------------------------------------------------------------
-    def _latest(self, name: str, ancestors: frozenset[str] | None, writers: dict[str, list[str]]) -> str | None:
+    def _latest(self, name: str, ancestors: frozenset[str] | None) -> str | None:
         """The step holding the latest version of ``name`` among ``ancestors`` (None: all steps)."""
-        found = [w for w in writers.get(name, []) if ancestors is None or w in ancestors]
+        found = [w for w in self.writers.get(name, []) if ancestors is None or w in ancestors]
         if not found:
             return None
         # writers are ordered (checked later); the latest is the one all others precede
-        return max(found, key=lambda w: len(self._anc[w]))
+        return max(found, key=lambda w: len(self.ancestors[w]))
 
-    def _step(self, sid: str, st: StepSpec, ancestors: frozenset[str], signatures: dict[str, Signature],
-              writers: dict[str, list[str]]) -> StepPlan:
-        self._anc[sid] = ancestors
+    def _step(self, sid: str, st: StepSpec) -> Step:
         path = ("steps", sid)
         kinds = [k for k, v in (("learn", st.learn), ("branch", st.branch), ("merge", st.merge)) if v]
         if len(kinds) != 1:
             self.p.add(path, "a step does exactly one of: learn (a list of primitives), branch, merge"
                        + (f"; this one has {', '.join(kinds)}" if kinds else ""))
-            return StepPlan(sid, "learn", tuple(st.after), ancestors)
+            return LearnStep(sid, tuple(st.after), self.ancestors[sid])
         kind = kinds[0]
         if kind != "learn":
             extra = [k for k in ("fixed", "from_", "hints", "ranges", "settings", "units")
                      if getattr(st, k)]
             for k in extra:
                 self.p.add(path + (k.rstrip("_"),), f"a {kind} step learns nothing; remove {k.rstrip('_')!r}")
-            return (self._branch if kind == "branch" else self._merge)(sid, st, ancestors, signatures, writers)
-        return self._learn(sid, st, ancestors, signatures, writers)
+            return (self._branch if kind == "branch" else self._merge)(sid, st)
+        return self._learn(sid, st)
 
-    def _version(self, name: str, ancestors, writers, path: tuple, why: str) -> str | None:
-        version = self._latest(name, ancestors, writers)
+    def _version(self, name: str, ancestors: frozenset[str], path: tuple, why: str) -> str | None:
+        version = self._latest(name, ancestors)
         if version is None:
-            elsewhere = writers.get(name)
+            elsewhere = self.writers.get(name)
             hint = (f"; step(s) {', '.join(elsewhere)} produce it but are not ancestors: add them to 'after'"
                     if elsewhere else "; no step produces it")
             self.p.add(path, f"{why} {name!r} has no version in this step's ancestry{hint}")
         return version
 
-    def _learn(self, sid, st: StepSpec, ancestors, signatures, writers) -> StepPlan:
+    def _learn(self, sid: str, st: StepSpec) -> LearnStep:
         path = ("steps", sid)
+        ancestors, signatures = self.ancestors[sid], self.signatures
         for field_name, names in (("learn", st.learn), ("fixed", st.fixed)):
             for i, name in enumerate(names):
                 if name not in signatures:
@@ -502,10 +320,10 @@ class _Compiler:
                 if wanted not in ancestors or name not in self._outputs.get(wanted, ()):
                     self.p.add(path + ("from", name), f"step {wanted!r} is not an ancestor that produces "
                                f"{name!r}; use 'zero' or one of: "
-                               f"{', '.join(w for w in writers.get(name, []) if w in ancestors) or '(none)'}")
+                               f"{', '.join(w for w in self.writers.get(name, []) if w in ancestors) or '(none)'}")
                 source = wanted
             else:
-                source = self._latest(name, ancestors, writers)
+                source = self._latest(name, ancestors)
             if (name, source) in self._composite:
                 self.p.add(path + ("learn", i), f"{name!r} (from step {source}) was merged from primitives "
                            "on different states or by a user function: it can be fixed or evaluated, not "
@@ -518,27 +336,27 @@ class _Compiler:
                 learned.append(Learned(name, source, unit if peer is None else peer, hints, learner))
         for i, name in enumerate(st.fixed):
             if name in signatures:
-                v = self._version(name, ancestors, writers, path + ("fixed", i), "fixed primitive")
+                v = self._version(name, ancestors, path + ("fixed", i), "fixed primitive")
                 if v is not None:
                     fixed.append((name, v))
         outputs = tuple(st.learn)
-        self._record(sid, outputs, writers)
-        return StepPlan(sid, "learn", tuple(st.after), ancestors, tuple(learned), tuple(fixed),
-                        ranges, step_settings or StepSettings(), outputs=outputs, combine=self.spec.combine)
+        self._record(sid, outputs)
+        return LearnStep(sid, tuple(st.after), ancestors, outputs, tuple(learned), tuple(fixed), ranges,
+                         step_settings or StepSettings(), self.spec.combine)
 
-    def _record(self, sid: str, outputs, writers) -> None:
+    def _record(self, sid: str, outputs) -> None:
         self._outputs[sid] = tuple(outputs)
         for name in outputs:
-            writers.setdefault(name, []).append(sid)
+            self.writers.setdefault(name, []).append(sid)
 
-    def _branch(self, sid, st: StepSpec, ancestors, signatures, writers) -> StepPlan:
+    def _branch(self, sid: str, st: StepSpec) -> BranchStep:
         path = ("steps", sid, "branch")
-        b = st.branch
-        if b.source not in signatures:
+        b, ancestors = st.branch, self.ancestors[sid]
+        if b.source not in self.signatures:
             self.p.add(path + ("source",), f"unknown primitive {b.source!r}")
-            return StepPlan(sid, "branch", tuple(st.after), ancestors)
-        version = self._version(b.source, ancestors, writers, path + ("source",), "branched primitive")
-        src = signatures[b.source]
+            return BranchStep(sid, tuple(st.after), ancestors)
+        version = self._version(b.source, ancestors, path + ("source",), "branched primitive")
+        src = self.signatures[b.source]
         src_names = [self.params[i] for i in src.parameters]
         columns = {}
         for new, group in b.into.items():
@@ -552,38 +370,38 @@ class _Compiler:
                 self.p.add(path + ("into", new), "give each parameter once, at least one")
                 continue
             sig = Signature(src.states, tuple(self.params.index(q) for q in names))
-            self._declare(new, sig, signatures, path + ("into", new))
+            self._declare(new, sig, path + ("into", new))
             columns[new] = tuple(src_names.index(q) for q in names)
         if (b.source, version) in self._composite:
             self._composite.update((new, sid) for new in b.into)
-        self._record(sid, tuple(b.into), writers)
-        return StepPlan(sid, "branch", tuple(st.after), ancestors, inputs=((b.source, version),) if version else (),
-                        outputs=tuple(b.into), columns=columns)
+        self._record(sid, tuple(b.into))
+        return BranchStep(sid, tuple(st.after), ancestors, tuple(b.into),
+                          ((b.source, version),) if version else (), columns)
 
-    def _merge(self, sid, st: StepSpec, ancestors, signatures, writers) -> StepPlan:
+    def _merge(self, sid: str, st: StepSpec) -> MergeStep:
         path = ("steps", sid, "merge")
-        m = st.merge
+        m, ancestors, signatures = st.merge, self.ancestors[sid], self.signatures
         inputs = []
         for i, name in enumerate(m.sources):
             if name not in signatures:
                 self.p.add(path + ("sources", i), f"unknown primitive {name!r}")
                 continue
-            v = self._version(name, ancestors, writers, path + ("sources", i), "merged primitive")
+            v = self._version(name, ancestors, path + ("sources", i), "merged primitive")
             if v is not None:
                 inputs.append((name, v))
         self._check_combine(m.combine, path + ("combine",))
         known = [signatures[n] for n in m.sources if n in signatures]
         sig = Signature(tuple(sorted({i for s in known for i in s.states})),
                         tuple(sorted({i for s in known for i in s.parameters})))
-        self._declare(m.into, sig, signatures, path + ("into",))
+        self._declare(m.into, sig, path + ("into",))
         if m.combine != "oplus" or any(set(s.states) != set(sig.states) for s in known) or \
                 any((n, v) in self._composite for n, v in inputs):
             self._composite.add((m.into, sid))
-        self._record(sid, (m.into,), writers)
-        return StepPlan(sid, "merge", tuple(st.after), ancestors, inputs=tuple(inputs), outputs=(m.into,),
-                        combine=m.combine)
+        self._record(sid, (m.into,))
+        return MergeStep(sid, tuple(st.after), ancestors, (m.into,), tuple(inputs), m.combine)
 
-    def _declare(self, name: str, sig: Signature, signatures: dict, path: tuple) -> None:
+    def _declare(self, name: str, sig: Signature, path: tuple) -> None:
+        signatures = self.signatures
         if name in signatures and signatures[name] != sig:
             have = signatures[name]
             self.p.add(path, f"{name!r} is declared with states {[self.states[i] for i in have.states]} "
@@ -591,17 +409,18 @@ class _Compiler:
                        f"it {[self.states[i] for i in sig.states]} -> {[self.params[i] for i in sig.parameters]}")
         signatures.setdefault(name, sig)
 
-    def _check_writers(self, writers: dict[str, list[str]], ancestors) -> None:
-        for name, ws in writers.items():
+    def _check_writers(self) -> None:
+        ancestors = self.ancestors
+        for name, ws in self.writers.items():
             for i, a in enumerate(ws):
                 for b in ws[i + 1:]:
                     if a not in ancestors[b] and b not in ancestors[a]:
                         self.p.add(("steps", b), f"steps {a!r} and {b!r} both write {name!r} but neither "
                                    "comes after the other; order them with 'after'")
 
-    def _result(self, plans: list[StepPlan], writers) -> tuple[tuple[str, str], ...]:
+    def _result(self, plans: list[Step]) -> tuple[tuple[str, str], ...]:
         def latest(name):
-            return self._latest(name, None, writers)
+            return self._latest(name, None)
         if self.spec.result is not None:
             out = []
             for i, name in enumerate(self.spec.result):
@@ -617,7 +436,7 @@ class _Compiler:
                        f"({', '.join(s.id for s in sinks)}); say which primitives form the policy in 'result'")
             return ()
         last = sinks[0]
-        names = [n for n, _ in last.mix] if last.kind == "learn" else list(last.outputs)
+        names = [n for n, _ in last.mix] if isinstance(last, LearnStep) else list(last.outputs)
         return tuple((n, latest(n)) for n in names if latest(n))
 
     # -- settings, ranges, hints -----------------------------------------------------------
@@ -732,7 +551,6 @@ class _Compiler:
         return np.array(S, float), np.array(P, float), np.array(C, float)
 
     def _check_combine(self, ref, path: tuple) -> None:
-        from f3l_cli.f3l.mix import combining_function  # a user function, checked where it is named
         if not isinstance(ref, str):
             self.p.add(path, "combine is 'oplus' or 'module:function'")
             return
@@ -740,10 +558,6 @@ class _Compiler:
             combining_function(ref)
         except (StructureError, TaskError) as exc:
             self.p.add(path, str(exc))
-
-
-class _Cycle(Exception):
-    pass
 
 
 MAX_GRID_CELLS = 40_000  # cells (times repeats) of one evaluation: 201 x 201, or hours of robot time

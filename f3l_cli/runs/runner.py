@@ -11,6 +11,7 @@ what the step asks for again, bit for bit) instead of re-run: the robot's time i
 
 from __future__ import annotations
 
+import logging
 import signal
 import sys
 import time
@@ -21,13 +22,16 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from f3l_cli.errors import Interrupted
-from f3l_cli.execution.executor import Outcome
 from f3l_cli.f3l.operations import branch, merge
+from f3l_cli.f3l.curve import curve_points
 from f3l_cli.f3l.step import Batch, StepRun, TaskFrame
-from f3l_cli.f3l.structure import Plan, StepPlan
-from f3l_cli.recording.run_log import ROLLOUT, TEST, RunRecorder
+from f3l_cli.f3l.plan import BranchStep, LearnStep, Manipulation, Plan
+from f3l_cli.runs.run_log import ROLLOUT, TEST, RunRecorder
 from f3l_cli.runs.progress import rollouts_left
 from f3l_cli.runs.rundir import RunDir, utc_now
+from f3l_cli.tasks.rollout import Outcome
+
+log = logging.getLogger(__name__)
 
 
 MAX_LOGGED_TRACEBACKS = 5  # per session; every one is in the recording anyway
@@ -51,8 +55,8 @@ class StopSignals:
         if self.reason is not None and signum == signal.SIGINT:
             raise KeyboardInterrupt
         self.reason = signal.Signals(signum).name
-        print(f"{self.reason}: stopping after the rollouts in progress, then checkpointing "
-              "(Ctrl-C again stops at once; the last checkpoint stands)", file=sys.stderr, flush=True)
+        log.warning("%s: stopping after the rollouts in progress, then checkpointing "
+                    "(Ctrl-C again stops at once; the last checkpoint stands)", self.reason)
 
     def __exit__(self, *exc):
         for sig, old in self._old.items():
@@ -113,14 +117,14 @@ class Runner:
             for step in self.plan.steps:
                 if step.id in completed or step.id in active or not all(d in completed for d in step.after):
                     continue
-                if step.kind == "learn":
+                if isinstance(step, LearnStep):
                     active[step.id] = self._start(step)
                 else:
                     self._manipulate(step)
                     completed.add(step.id)
                     changed = True
 
-    def _start(self, step: StepPlan) -> _Active:
+    def _start(self, step: LearnStep) -> _Active:
         inputs = {name: self.rundir.primitive(version, name) for name, version in step.mix if version}
         restore = self.rundir.load_checkpoint(step.id)
         run = StepRun(self.plan, step, inputs, self.frame, restore)
@@ -150,7 +154,7 @@ class Runner:
             if batch.test:
                 run.tell_test(outcomes)
                 self.recorder.write(TEST, {"step": run.step.id, "rollouts": run.rollouts,
-                                           "mean_cost": run.curve[-1][1], "failed": run.curve[-1][2],
+                                           "mean_cost": run.curve[-1].cost, "failed": run.curve[-1].failed,
                                            "costs": [o.cost for o in outcomes]})
             else:
                 records = run.tell(batch, outcomes)
@@ -237,13 +241,13 @@ class Runner:
         if self.progress:
             self.progress.finish(run)
 
-    def _manipulate(self, step: StepPlan) -> None:
+    def _manipulate(self, step: Manipulation) -> None:
         inputs = [self.rundir.primitive(version, name) for name, version in step.inputs]
 
         def names(sig):
             return tuple(self.plan.parameters[i] for i in sig.parameters)
 
-        if step.kind == "branch":
+        if isinstance(step, BranchStep):
             result = branch(inputs[0], step.columns, {n: names(self.plan.primitives[n]) for n in step.outputs})
         else:
             (into,) = step.outputs
@@ -278,7 +282,7 @@ def keep_for_resume(rundir: RunDir):
     def limits(step_id):
         if step_id not in cut:
             ck = rundir.load_checkpoint(step_id)
-            cut[step_id] = (0, set()) if ck is None else (ck[1]["rollouts"], {c[0] for c in ck[1]["curve"]})
+            cut[step_id] = (0, set()) if ck is None else (ck[1]["rollouts"], {c.rollouts for c in curve_points(ck[1]["curve"])})
         return cut[step_id]
 
     def keep(topic, _t, m):
@@ -306,10 +310,10 @@ def policy(plan: Plan, rundir: RunDir, step_id: str | None = None):
         pairs = plan.result
     else:
         step = plan.step(step_id)
-        if step.kind != "learn":
-            pairs = tuple((n, step.id) for n in step.outputs)
-        else:
+        if isinstance(step, LearnStep):
             pairs = tuple((u.primitive, step.id) for u in step.learn) + step.fixed
+        else:
+            pairs = tuple((n, step.id) for n in step.outputs)
     return [rundir.primitive(v, n) for n, v in pairs]
 
 

@@ -90,7 +90,8 @@ class RunRecorder:
 
 def recorded(path: Path) -> tuple[dict, dict]:
     """Rollouts by (step, index) and test points by (step, rollouts) from a possibly torn file."""
-    rollouts, tests = {}, {}
+    rollouts: dict[tuple[str, int], dict] = {}
+    tests: dict[tuple[str, int], dict] = {}
     if not Path(path).exists():
         return rollouts, tests
     for topic, _, m in read_messages(path, [ROLLOUT, TEST]):

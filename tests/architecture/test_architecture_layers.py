@@ -1,0 +1,96 @@
+"""The package's layers point one way (docs/architecture.md): a module imports only from its own
+subpackage or from a lower layer, so no two subpackages import each other, and the framework
+(`f3l`) can be read, used and tested without run directories, recordings, executors or the
+command line. Every import counts, also one inside a function."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+PACKAGE = Path(__file__).resolve().parents[2] / "f3l_cli"
+
+# lower number = lower layer; a subpackage (or top-level module) may import its own layer's
+# members only when it is the same subpackage
+LAYERS = {
+    "errors": 0, "__init__": 0,
+    "storage": 1,                 # atomic writes, npz + JSON, versioned headers
+    "recording": 2, "crkr": 2,    # a generic MCAP layer; the algorithm
+    "sim": 3,                     # the robot simulation (its telemetry is an MCAP recording)
+    "tasks": 4,                   # the task protocol, one rollout, the tasks
+    "f3l": 5, "execution": 5, "bench": 5,
+    "runs": 6,                    # run directories, the runner, the run's recording
+    "reports": 7,
+    "commands": 8,
+    "cli": 9, "__main__": 10,
+}
+TYPER_USERS = {"commands", "cli"}
+
+
+def owner(parts: tuple[str, ...]) -> str:
+    """The subpackage (or top-level module) a module path inside f3l_cli belongs to."""
+    return parts[0].removesuffix(".py")
+
+
+def imports(package: Path = PACKAGE) -> list[tuple[str, str, str]]:
+    """(importing file, its subpackage, imported module) for every import in the package."""
+    out = []
+    for path in sorted(package.rglob("*.py")):
+        rel = path.relative_to(package).parts
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            names = []
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                names = [node.module]
+            elif isinstance(node, ast.ImportFrom):
+                raise AssertionError(f"{path}: relative import; write f3l_cli.… in full")
+            out += [(str(path.relative_to(package)), owner(rel), n) for n in names]
+    return out
+
+
+def upward(package: Path = PACKAGE) -> list[str]:
+    """The imports of the package that reach its own layer (another subpackage) or a higher one."""
+    wrong = []
+    for path, source, module in imports(package):
+        parts = module.split(".")
+        if parts[0] != "f3l_cli":
+            continue
+        target = parts[1] if len(parts) > 1 else "__init__"
+        if target != source and LAYERS[target] >= LAYERS[source]:
+            wrong.append(f"{path} ({source}, layer {LAYERS[source]}) imports {module} (layer {LAYERS[target]})")
+    return wrong
+
+
+def test_every_subpackage_has_a_layer():
+    found = {owner(p.relative_to(PACKAGE).parts) for p in PACKAGE.rglob("*.py")}
+    assert found <= set(LAYERS), f"give these a layer in this test: {sorted(found - set(LAYERS))}"
+
+
+def test_imports_point_down():
+    wrong = upward()
+    assert not wrong, "imports that run up or sideways:\n" + "\n".join(wrong)
+
+
+def test_crkr_imports_only_the_bottom_layer():
+    ours = {m.split(".")[1] for _, s, m in imports() if s == "crkr" and m.startswith("f3l_cli.")}
+    assert ours <= {"crkr", "errors", "storage"}, ours
+
+
+def test_only_the_command_line_imports_typer():
+    users = {s for _, s, m in imports() if m.split(".")[0] in ("typer", "click")}
+    assert users <= TYPER_USERS, sorted(users - TYPER_USERS)
+
+
+def test_the_check_finds_upward_and_sideways_imports(tmp_path):
+    """On a made-up package: an import inside a function that runs up, and one between two
+    subpackages of the same layer, are found; one that points down is not."""
+    (tmp_path / "f3l").mkdir()
+    (tmp_path / "execution").mkdir()
+    (tmp_path / "f3l" / "step.py").write_text("import f3l_cli.crkr.unit\n"
+                                              "def f():\n    from f3l_cli.runs.rundir import RunDir\n")
+    (tmp_path / "execution" / "pool.py").write_text("from f3l_cli.f3l import step\n")
+    found = upward(tmp_path)
+    assert len(found) == 2
+    assert "f3l_cli.runs.rundir" in found[1] and "f3l_cli.f3l" in found[0]
