@@ -3,7 +3,7 @@ text, Mermaid and Graphviz DOT)."""
 
 from __future__ import annotations
 
-from f3l_cli.f3l.plan import BranchStep, LearnStep, Plan, Step
+from f3l_cli.f3l.plan import BranchStep, LearnStep, MergeStep, Plan, Step
 
 
 class Cycle(Exception):
@@ -65,6 +65,7 @@ def _label(step: Step) -> str:
         return f"{mode}learn {learn} ({start}){fixed}"
     if isinstance(step, BranchStep):
         return f"branch {step.inputs[0][0] if step.inputs else '?'} -> {', '.join(step.outputs)}"
+    assert isinstance(step, MergeStep), step
     return f"merge {', '.join(n for n, _ in step.inputs)} -> {step.outputs[0]} ({step.combine})"
 
 

@@ -65,7 +65,7 @@ class LearnStep(Step):
     learn: tuple[Learned, ...] = ()
     fixed: tuple[tuple[str, str], ...] = ()  # (primitive, step id of its version)
     ranges: tuple[tuple[float, float], ...] = ()  # per plan state; low == high pins it
-    settings: StepSettings = field(default_factory=StepSettings)
+    settings: StepSettings = field(default_factory=lambda: StepSettings())
     combine: str = OPLUS
 
     @property

@@ -67,14 +67,14 @@ def _number(owner: Any, name: str, rule: str, holds: Callable[[float], bool] = l
     """Refuse `owner.name` (saying `rule`) unless it is a finite number that `holds`; keep it as a
     float, so a NumPy or integer option runs as the same episode as its float."""
     value = getattr(owner, name)
-    if not (isinstance(value, numbers.Real) and math.isfinite(value) and holds(value)):
+    if not (isinstance(value, numbers.Real) and math.isfinite(float(value)) and holds(float(value))):
         raise EpisodeSettingError(setting or name, f"{rule}, got {value!r}")
     object.__setattr__(owner, name, float(value))
 
 
 def _integer(owner: Any, name: str, low: int, setting: str | None = None) -> None:
     value = getattr(owner, name)
-    if not (isinstance(value, numbers.Integral) and value >= low):
+    if not (isinstance(value, numbers.Integral) and int(value) >= low):
         raise EpisodeSettingError(setting or name, f"must be an integer ≥ {low}, got {value!r}")
     object.__setattr__(owner, name, int(value))
 
