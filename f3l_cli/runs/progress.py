@@ -134,6 +134,13 @@ class StepProgress(_Reporter):
             failed=run.failed)
         self._t0[step.id] = (time.perf_counter(), run.rollouts)
 
+    def first_test(self, step_id: str, points: int) -> str:
+        """Said at once when a step's first test batch starts: before it ends (a minute or more of
+        robot episodes, longer on one worker) no rollout has finished to give a rate or an ETA."""
+        line = f"step {step_id}: testing the policy at {points} states before learning (the curve's first point)"
+        self.log.keep(line) if self.live else self.log.say(line)
+        return line
+
     def update(self, run, active) -> None:
         sid = run.step.id
         t0, r0 = self._t0[sid]

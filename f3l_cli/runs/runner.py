@@ -139,6 +139,8 @@ class Runner:
         run = a.run
         if run.test_due:
             a.batch = run.test_batch()
+            if self.progress and not run.curve:
+                self.progress.first_test(run.step.id, len(a.batch.states))
         elif not run.done:
             a.batch = run.ask()
         else:

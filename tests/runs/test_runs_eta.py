@@ -37,3 +37,21 @@ def test_the_runs_line_says_the_rate_and_the_time_left():
     progress._started -= 100.0  # as if the session had run 100 s
     line = progress.overall(50, 450.0)
     assert "50 rollouts" in line and "(0.50/s)" in line and "~450 to go, ETA 15 min" in line
+
+
+def test_a_steps_first_test_is_announced_before_any_rollout_ends(tmp_path):
+    """One worker runs a batch to its end before the loop reports: the first test batch (a minute
+    of robot episodes or more) would pass in silence."""
+    import subprocess
+    import sys
+    (tmp_path / "s.yaml").write_text(STRUCTURE)
+    proc = subprocess.run([sys.executable, "-m", "f3l_cli", "run", str(tmp_path / "s.yaml"), "--run-dir",
+                           str(tmp_path / "run"), "--set", "steps.1.settings.samplesToStop=4",
+                           "--set", "steps.2.settings.samplesToStop=4"],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stderr.splitlines()
+    first = [i for i, line in enumerate(lines) if line.startswith("step 1: testing the policy at 3 states")]
+    assert len(first) == 1 and first[0] < next(i for i, line in enumerate(lines) if line.startswith("step 1 done"))
+    assert not any(line.startswith("step 2: testing") for line in lines)  # step 2 has no tests
+
