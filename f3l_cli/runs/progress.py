@@ -138,7 +138,7 @@ class StepProgress(_Reporter):
         """Said at once when a step's first test batch starts: before it ends (a minute or more of
         robot episodes, longer on one worker) no rollout has finished to give a rate or an ETA."""
         line = f"step {step_id}: testing the policy at {points} states before learning (the curve's first point)"
-        self.log.keep(line) if self.live else self.log.say(line)
+        self._emit(line)
         return line
 
     def update(self, run, active) -> None:
@@ -161,8 +161,12 @@ class StepProgress(_Reporter):
         self._bar.footer = line
         if self._due():
             for text in [self._step_line(t) for t in self._bar.tasks if not t.finished] + [line]:
-                self.log.keep(text) if self.live else self.log.say(text)
+                self._emit(text)
         return line
+
+    def _emit(self, text: str) -> None:
+        """Into the console log; onto stderr too when no bar is drawn (a live bar shows it)."""
+        self.log.keep(text) if self.live else self.log.say(text)
 
     @staticmethod
     def _step_line(task) -> str:
@@ -180,9 +184,7 @@ class StepProgress(_Reporter):
                 f"in {elapsed:.1f}s{curve}")
         if self.live:
             self._bar.console.print(line)
-            self.log.keep(line)
-        else:
-            self.log.say(line)
+        self._emit(line)
 
 
 class EpisodeProgress(_Reporter):
