@@ -11,11 +11,17 @@ $(VENV)/.installed: pyproject.toml
 	$(VENV)/bin/python -m pip install -q -e '.[dev,ray]'
 	touch $@
 
-.PHONY: setup test lint demo bench
+.PHONY: setup test test-thorough lint demo bench
 setup: $(VENV)/.installed
 
+# One pytest worker per core; a test file stays on one worker (its module fixtures are built once).
+PYTEST := $(VENV)/bin/python -m pytest -q -n auto --dist loadfile
 test: $(VENV)/.installed
-	$(VENV)/bin/python -m pytest -q
+	$(PYTEST)
+
+# The checks the default suite makes once, at more moments, engines and executors (kill/resume, Ray, MuJoCo)
+test-thorough: $(VENV)/.installed
+	$(PYTEST) -m thorough
 
 # ruff (style, imports, likely bugs) and mypy (types) at the settings in pyproject.toml
 lint: $(VENV)/.installed

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import importlib
 import sys
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -23,23 +24,41 @@ BUILTIN = {
 }
 
 
+_FOLDERS: list[str] = []  # where import_object looks for user modules first, in order
+
+
 def add_search_path(*paths: str | Path) -> None:
     """Let ``module:Class`` find user modules (tasks, combiners) in these folders, the first
-    taking precedence."""
+    taking precedence. They are on ``sys.path`` only while :func:`import_object` imports: a
+    structure's folder never shadows what the rest of the process imports."""
     for path in reversed(paths):
         text = str(Path(path).resolve())
-        if text in sys.path:
-            sys.path.remove(text)
-        sys.path.insert(0, text)
+        if text in _FOLDERS:
+            _FOLDERS.remove(text)
+        _FOLDERS.insert(0, text)
+
+
+@contextmanager
+def _user_folders_on_path():
+    added = list(_FOLDERS)
+    sys.path[:0] = added
+    try:
+        yield
+    finally:
+        for text in added:  # the first occurrence is ours: they went in at the front
+            if text in sys.path:
+                sys.path.remove(text)
 
 
 def import_object(reference: str, what: str):
-    """``package.module:name`` -> the object; failures name the reference and the cause."""
+    """``package.module:name`` -> the object; failures name the reference and the cause. A user
+    module imports its own helpers while it is imported (at its top), as they are found then."""
     module_name, sep, attr = reference.partition(":")
     if not sep or not module_name or not attr:
         raise TaskError(f"{what} {reference!r}: expected 'package.module:Name'")
     try:
-        module = importlib.import_module(module_name)
+        with _user_folders_on_path():
+            module = importlib.import_module(module_name)
     except ImportError as exc:
         raise TaskError(f"{what} {reference!r}: cannot import {module_name!r}: {exc}") from None
     except Exception as exc:  # user code raising at import time

@@ -112,5 +112,6 @@ def test_help_offers_shell_completion_and_flags_take_no_value():
         text = f3l(command, "--help").stdout
         assert "<bool>" not in text and "BOOLEAN" not in text, text
     assert "--set KEY=VALUE" in f3l("run", "--help").stdout
-    completion = f3l("--show-completion", "bash", env={**ENV, "SHELL": "/bin/bash"})
+    # the shell named, not detected: detection reads the parent processes, and finds none under nohup or CI
+    completion = f3l("--show-completion", "bash", env={**ENV, "_TYPER_COMPLETE_TEST_DISABLE_SHELL_DETECTION": "1"})
     assert completion.returncode == 0 and "complete" in completion.stdout

@@ -13,6 +13,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.thorough  # make test-thorough (and .ci/run): Ray starts a cluster per module (~20 s)
+
 ray = pytest.importorskip("ray", reason="the ray extra is not installed (pip install -e '.[ray]')")
 
 from f3l_cli.runs.session import start  # noqa: E402

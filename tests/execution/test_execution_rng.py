@@ -8,6 +8,7 @@ import subprocess
 import time
 
 import numpy as np
+import pytest
 
 from f3l_cli.f3l.step import TASK_STREAM, TEST_STREAM, task_seed
 from f3l_cli.runs.session import start
@@ -53,6 +54,7 @@ def _kill_after(tools, args, delay, run_dir):
     return proc.returncode, err
 
 
+@pytest.mark.thorough  # the draws across one kill: test_runs_runner; across real kill -9 cycles: here
 def test_three_kill9_and_resume_cycles_end_with_the_uninterrupted_result(tmp_path, tools):
     structure = tools.write_structure(tmp_path / "user", samples=160, options="{sleep_s: 0.01}")
     batch = ["--set", "defaults.batchSize=4"]

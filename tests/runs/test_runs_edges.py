@@ -144,7 +144,7 @@ def test_an_edited_run_json_is_named_not_the_package(finished, tmp_path, one_err
 
 
 # -- 5. a second Ctrl-C: stopped at once, and INTERRUPTED ------------------------------------------
-def test_a_second_ctrl_c_stops_at_once_and_the_run_resumes(tmp_path, one_error_line):
+def test_a_second_ctrl_c_stops_at_once_and_leaves_the_run_resumable(tmp_path, one_error_line):
     run_dir = tmp_path / "run"
     slow = ["--set", "task.options.busy_ms=400", "--set", "defaults.checkpointEvery=2", *QUICK]
     proc = subprocess.Popen([*F3L, "run", str(STRUCTURE), "--run-dir", str(run_dir), *slow],
@@ -163,8 +163,9 @@ def test_a_second_ctrl_c_stops_at_once_and_the_run_resumes(tmp_path, one_error_l
     info = json.loads((run_dir / "run.json").read_text())
     assert info["status"] == "INTERRUPTED" and "KeyboardInterrupt" not in str(info["error"])
     assert "INTERRUPTED" in (run_dir / "console.log").read_text()
-    resumed = f3l("resume", run_dir, "--workers", "2", timeout=300)
-    assert resumed.returncode == 0, resumed.stderr
+    # resumable: its checkpoints stand (resuming it to the end at 0.4 s a rollout would take a minute;
+    # resumes after a Ctrl-C: test_runs_resume.py)
+    assert inspect(run_dir)["status"] == "INTERRUPTED" and any((run_dir / "steps").glob("*/checkpoint.npz"))
 
 
 # -- 6. progress off a terminal, and at 80 columns -------------------------------------------------

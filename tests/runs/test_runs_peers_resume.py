@@ -10,6 +10,9 @@ import time
 from pathlib import Path
 
 import numpy as np
+import pytest
+
+pytestmark = pytest.mark.thorough  # make test-thorough (and .ci/run): the kill/resume check of test_runs_resume, for peers
 
 STRUCTURE = Path(__file__).parent / "structure_peers.yaml"
 F3L = [sys.executable, "-m", "f3l_cli"]

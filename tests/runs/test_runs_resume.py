@@ -74,12 +74,18 @@ def _interrupt(run_dir, sig, moment, delay, resume=False):
     return proc.returncode, err
 
 
+# The default suite kills one run with -9 and stops one with Ctrl-C; the other moments, the random
+# kills and the worker counts run in `make test-thorough` (and .ci/run). In process, with fake
+# executors and without signals, the runner's side of all this: test_runs_runner.py.
+THOROUGH = pytest.mark.thorough
+
+
 @pytest.mark.parametrize("sig,moment,delay", [
-    (signal.SIGKILL, "start", 0.0),
+    pytest.param(signal.SIGKILL, "start", 0.0, marks=THOROUGH),
     (signal.SIGKILL, "first checkpoint", 0.013),
-    (signal.SIGKILL, "step done", 0.0),
+    pytest.param(signal.SIGKILL, "step done", 0.0, marks=THOROUGH),
     (signal.SIGINT, "first checkpoint", 0.05),
-    (signal.SIGTERM, "step 3", 0.0),
+    pytest.param(signal.SIGTERM, "step 3", 0.0, marks=THOROUGH),
 ], ids=["kill9-at-start", "kill9-after-checkpoint", "kill9-after-a-step", "sigint", "sigterm-in-mutual-step"])
 def test_interrupt_then_resume_is_bit_identical(reference, tmp_path, sig, moment, delay):
     run_dir = tmp_path / "run"
@@ -103,6 +109,7 @@ def test_interrupt_then_resume_is_bit_identical(reference, tmp_path, sig, moment
     assert sum(s.get("rollouts", 0) for s in info["steps"].values()) == len(keys)
 
 
+@THOROUGH
 def test_repeated_kills_at_random_moments(reference, tmp_path):
     """kill -9 the run and then each resume at random moments until one finishes."""
     rng = random.Random(1234)
@@ -119,6 +126,7 @@ def test_repeated_kills_at_random_moments(reference, tmp_path):
     assert prints(run_dir)[0] == reference
 
 
+@THOROUGH
 def test_workers_and_batches(tmp_path):
     """--workers 1 and --workers 2 with batchSize 4 give identical primitives."""
     got = []
@@ -159,6 +167,7 @@ def _descendants(pid):
     return children
 
 
+@THOROUGH
 def test_kill9_with_workers_leaves_no_processes_and_resumes(reference, tmp_path):
     run_dir = tmp_path / "run"
     proc = subprocess.Popen([*F3L, "run", str(STRUCTURE), "--run-dir", str(run_dir), "--workers", "2", *LONGER],

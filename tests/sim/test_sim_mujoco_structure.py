@@ -9,8 +9,11 @@ import sys
 import time
 
 import numpy as np
+import pytest
 
 from f3l_cli.tasks.darwin_slopes import DarwinSlopes
+
+pytestmark = pytest.mark.thorough  # make test-thorough (and .ci/run): a robot run killed and resumed (test_sim_mujoco: the engine itself)
 
 F3L = [sys.executable, "-m", "f3l_cli"]
 ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}

@@ -84,3 +84,36 @@ def test_synthetic_robot_is_shaped_like_the_robot_problem():
     assert (far == FALL_COST).all() and FALL_COST > 1.804  # a fall that Appendix B's maximumCost rejects
     near = task.costs(states, best + 1.0)
     assert (0.2 < near).all() and (near < 0.5).all()
+
+
+def test_a_structure_folder_is_searched_for_its_task_without_changing_sys_path(tmp_path):
+    """A user module (and the helper it imports) is found next to its structure, while the
+    process's sys.path stays as it was: a `queue.py` in that folder shadows nothing afterwards."""
+    import queue
+    import sys
+
+    from f3l_cli.f3l.compiler import compile_file
+    from f3l_cli.tasks.registry import TaskRef
+
+    (tmp_path / "reach_helpers.py").write_text("TARGET = 0.25\n")
+    (tmp_path / "reach_task.py").write_text(
+        "from reach_helpers import TARGET\n"
+        "class Reach:\n"
+        "    state_space = {'s': (-1.0, 1.0)}\n"
+        "    parameters = {'a': 0.0}\n"
+        "    def cost(self, state, params):\n"
+        "        return float((params[0] - TARGET) ** 2)\n")
+    (tmp_path / "queue.py").write_text("raise ImportError('the stdlib queue was shadowed')\n")
+    (tmp_path / "s.yaml").write_text(
+        "name: reach\ntask: {performer: 'reach_task:Reach'}\nprimitives: {p: {states: [s], parameters: [a]}}\n"
+        "steps: {'1': {learn: [p]}}\n")
+    before = list(sys.path)
+    plan = compile_file(tmp_path / "s.yaml")
+    task = TaskRef(plan.performer, plan.task_options, plan.search_path).build()
+    assert sys.path == before
+    assert task.cost(np.zeros(1), np.array([0.25])) == 0.0
+    sys.modules.pop("queue")
+    try:
+        import queue as again  # noqa: F401  (the standard library's, not the folder's)
+    finally:
+        sys.modules["queue"] = queue
