@@ -81,6 +81,7 @@ class CCmaEs(LinearGaussianUnit):
 
     kind = "ccmaes"
     settings_class = CCmaEsSettings
+    settings: CCmaEsSettings
 
     def _start_policy(self) -> None:
         st, (d, g) = self.settings, self.dims

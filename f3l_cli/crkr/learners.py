@@ -11,6 +11,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from pydantic import BaseModel
 
 from f3l_cli.crkr.ccmaes import CCmaEs, CCmaEsSettings
 from f3l_cli.crkr.creps import CReps, CRepsSettings
@@ -19,8 +20,9 @@ from f3l_cli.crkr.unit import CrKR, CrKRPlusPlus
 from f3l_cli.errors import InputError, SettingsError
 
 DEFAULT_LEARNER = "crkr++"
-LEARNERS: dict[str, type] = {"crkr++": CrKRPlusPlus, "crkr": CrKR, "creps": CReps, "ccmaes": CCmaEs}
-SETTINGS: dict[str, type] = {"crkr++": UnitSettings, "crkr": UnitSettings, "creps": CRepsSettings,
+Learner = type[CrKRPlusPlus] | type[CrKR] | type[CReps] | type[CCmaEs]
+LEARNERS: dict[str, Learner] = {"crkr++": CrKRPlusPlus, "crkr": CrKR, "creps": CReps, "ccmaes": CCmaEs}
+SETTINGS: dict[str, type[BaseModel]] = {"crkr++": UnitSettings, "crkr": UnitSettings, "creps": CRepsSettings,
                              "ccmaes": CCmaEsSettings}
 PEERS = ("creps", "ccmaes")
 

@@ -86,14 +86,14 @@ class UnitSettings(BaseModel):
         if o and o < m:
             raise ValueError(f"standardizePoolSize ({o}) must be 0 or at least "
                              f"numberTryoutsConsideredWhenStandardizing ({m})")
-        box = (self.min_state_values, self.max_state_values)
-        if (box[0] is None) != (box[1] is None):
+        low, high = self.min_state_values, self.max_state_values
+        if (low is None) != (high is None):
             raise ValueError("give both minStateValues and maxStateValues, or neither")
-        if box[0] is not None:
+        if low is not None and high is not None:
             d = self.number_state_variables
-            if len(box[0]) != d or len(box[1]) != d:
+            if len(low) != d or len(high) != d:
                 raise ValueError(f"minStateValues and maxStateValues need {d} values each")
-            if any(lo > hi or not (math.isfinite(lo) and math.isfinite(hi)) for lo, hi in zip(*box)):
+            if any(lo > hi or not (math.isfinite(lo) and math.isfinite(hi)) for lo, hi in zip(low, high)):
                 raise ValueError("each minStateValues entry must be finite and <= its maxStateValues entry")
         return self
 

@@ -165,9 +165,9 @@ class McapLog:
                 if keep is not None and not keep(channel.topic, record.log_time, message):
                     continue
                 if channel.topic not in log._channels:
-                    schema = found.get(channel.schema_id)
-                    log.channel(channel.topic, schema.name if schema else "",
-                                json.loads(schema.data) if schema else {})
+                    stored = found.get(channel.schema_id)
+                    log.channel(channel.topic, stored.name if stored else "",
+                                json.loads(stored.data) if stored else {})
                 log._add_message(log._channels[channel.topic][0], channel.topic, record.log_time,
                                  record.data, record.publish_time)
             elif isinstance(record, Metadata):

@@ -38,7 +38,6 @@ from f3l_cli.execution.executor import make_executor
 from f3l_cli.f3l.compiler import MAX_GRID_CELLS, grid_axis
 from f3l_cli.f3l.policy import Policy
 from f3l_cli.f3l.step import EVALUATION_STREAM, TaskFrame, task_seed
-from f3l_cli.reports import plots
 from f3l_cli.runs.export import open_policy
 from f3l_cli.runs.progress import EpisodeProgress
 from f3l_cli.runs.rundir import swap_in, utc_now, write_json
@@ -227,6 +226,7 @@ def _check_folder(folder: Path) -> None:
 def _write(folder: Path, report: dict, policy: Policy, axes: list, repeats: int) -> None:
     """The report's files, written into FOLDER.tmp and renamed into place once all are written
     (an earlier report in an explicit --out folder is replaced only then)."""
+    from f3l_cli.reports import plots  # matplotlib takes ~1 s to import: not before the episodes ran
     folder = folder.resolve()
     tmp = folder.with_name(folder.name + ".tmp")
     shutil.rmtree(tmp, ignore_errors=True)

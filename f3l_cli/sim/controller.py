@@ -70,7 +70,7 @@ class CpgController:
 
     def __init__(self, params: Mapping[str, float], phase=(-math.pi / 2, math.pi / 2)):
         self._phase = [wrap(float(x)) for x in phase]
-        self.rows = offset_rows(params)
+        self.rows = [tuple(row) for row in offset_rows(params)]
         self.a_turn = float(params["A_turn"])
 
     @property

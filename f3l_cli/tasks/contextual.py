@@ -37,6 +37,10 @@ class _Contextual:
     def _x(self, states, params) -> np.ndarray:
         return self.theta0 + np.asarray(params, dtype=float) + np.asarray(states, dtype=float) @ self.G.T
 
+    def costs(self, states: np.ndarray, params: np.ndarray) -> np.ndarray:
+        """The cost of each row (states and params of shape (n, d) and (n, g))."""
+        raise NotImplementedError  # each landscape below
+
     def cost(self, state, params) -> float:
         return float(self.costs(np.atleast_2d(state), np.atleast_2d(params))[0])
 
