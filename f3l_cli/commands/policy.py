@@ -30,12 +30,13 @@ def parse_state(text: str) -> dict[str, float]:
 
 
 @app.command("show")
-def show(policy_path: Path = typer.Argument(..., help="A policy file (.npz) from `f3l export`."),
+def show(policy_path: Path = typer.Argument(..., help="A policy file (.npz) from `f3l export`, a run directory, "
+                                                    "or a shipped policy's name (f3l structures lists them)."),
          state: Optional[str] = typer.Option(None, "--state", help="NAME=VALUE,... : print the parameters there."),
          as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table.")) -> None:
     """Where the policy came from; with --state, its parameters at that state."""
-    from f3l_cli.f3l.policy import Policy
-    policy = Policy.load(policy_path)
+    from f3l_cli.runs.export import open_policy
+    policy = open_policy(policy_path)
     src = policy.source
     if state is None:
         info = {"structure": src.get("structure_name"), "run_dir": src.get("run_dir"), "step": src.get("step"),

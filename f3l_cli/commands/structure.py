@@ -104,12 +104,16 @@ def graph(structure: Path = typer.Argument(..., help=STRUCTURE_HELP),
 def structures() -> None:
     """List the shipped learning structures. Their names work wherever a structure file does
     (f3l run, validate, graph)."""
-    from f3l_cli.runs.shipped import description
+    from f3l_cli.runs.shipped import description, policies
     from f3l_cli.runs.shipped import structures as shipped
     found = shipped()
     width = max(map(len, found))
     for name, path in found.items():
         typer.echo(f"{name:<{width}}  {description(path)}")
+    learned = policies()
+    if learned:  # after the structures, so that the first column stays the structure names above it
+        typer.echo(f"\nshipped policies (f3l walk --policy NAME, f3l evaluate NAME, f3l policy show NAME): "
+                   f"{', '.join(learned)}")
 
 
 def inspect(run_dir: Path = typer.Argument(..., help="A run directory, or a recording (.mcap: a walk's or a run's)."),
@@ -134,7 +138,8 @@ def inspect(run_dir: Path = typer.Argument(..., help="A run directory, or a reco
     typer.echo(json.dumps(info, indent=2, default=str) if as_json else render(info))
 
 
-def evaluate(source: Path = typer.Argument(..., help="A run directory, or a policy file from `f3l export`."),
+def evaluate(source: Path = typer.Argument(..., help="A run directory, a policy file from `f3l export`, or a "
+                                                   "shipped policy's name (f3l structures lists them)."),
              step: Optional[str] = typer.Option(None, "--step",
                                                 help="Evaluate this step's mix (run directories; default: the final policy)."),
              grid: List[str] = typer.Option([], "--grid", metavar="VAR=LO:HI:N", help="An axis of the grid (repeat for 2-D)."),

@@ -204,8 +204,8 @@ def walk(
     param: list[str] = typer.Option([], "--param", metavar="NAME=VALUE",
                                     help="Absolute target of a controller parameter (repeatable)."),
     policy: Optional[Path] = typer.Option(None, "--policy",
-                                          help="A policy file (`f3l export`) or a run directory: its parameters at the "
-                                               "episode's slopes (--param still wins)."),
+                                          help="A policy file (`f3l export`), a run directory or a shipped policy's "
+                                               "name: its parameters at the episode's slopes (--param still wins)."),
     adapt: Optional[bool] = typer.Option(None, "--adapt/--no-adapt",
                                          help="With --policy: re-query it with the slopes the robot faces as it turns "
                                               "(default: on with --pivot)."),

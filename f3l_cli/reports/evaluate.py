@@ -41,6 +41,7 @@ from f3l_cli.f3l.step import EVALUATION_STREAM, TaskFrame, task_seed
 from f3l_cli.runs.export import open_policy
 from f3l_cli.runs.progress import EpisodeProgress
 from f3l_cli.runs.rundir import swap_in, utc_now, write_json
+from f3l_cli.runs.shipped import resolve_policy
 from f3l_cli.tasks.registry import TaskRef
 
 log = logging.getLogger(__name__)
@@ -129,6 +130,7 @@ def evaluate(path: str | Path, *, step: str | None = None, grid: list[str] = (),
              repeats: int = 1, progress: bool | None = None) -> Path:
     if repeats < 1:
         raise StructureError(f"--repeats must be at least 1, got {repeats}")
+    path = resolve_policy(Path(path))  # a shipped policy's name: its report goes to reports/NAME here
     policy = open_policy(path, step)
     axes = parse_grid(policy, list(grid), repeats)
     folder = Path(out) if out else default_folder(Path(path), step)

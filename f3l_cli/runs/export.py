@@ -13,6 +13,7 @@ from f3l_cli.runs.runner import fingerprints, policy
 from f3l_cli.f3l.plan import LearnStep, Plan
 from f3l_cli.runs.rundir import RunDir, utc_now
 from f3l_cli.runs.session import load_plan
+from f3l_cli.runs.shipped import policies, resolve_policy
 
 
 def run_policy(path: str | Path, step: str | None = None) -> tuple[Policy, Plan, RunDir]:
@@ -51,14 +52,15 @@ def run_policy(path: str | Path, step: str | None = None) -> tuple[Policy, Plan,
 
 
 def open_policy(path: str | Path, step: str | None = None) -> Policy:
-    """A policy file (`f3l export`), or the policy of a run directory."""
-    path = Path(path)
+    """A policy file (`f3l export`), the policy of a run directory, or a shipped policy's name."""
+    path = resolve_policy(Path(path))
     if path.is_file():
         if step is not None:
             raise F3lError("--step applies to a run directory, not to a policy file")
         return Policy.load(path)
     if not path.is_dir():
-        raise F3lError(f"{path}: neither a run directory nor a policy file")
+        raise F3lError(f"{path}: neither a run directory nor a policy file, nor a shipped policy "
+                       f"({', '.join(policies()) or 'none'})")
     return run_policy(path, step)[0]
 
 

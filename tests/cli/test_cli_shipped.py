@@ -22,9 +22,28 @@ def f3l(*args, cwd):
 def test_structures_lists_every_shipped_structure_with_a_description(tmp_path):
     done = f3l("structures", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
-    rows = [line.split(maxsplit=1) for line in done.stdout.splitlines()]
+    listing, _, learned = done.stdout.partition("\n\n")
+    rows = [line.split(maxsplit=1) for line in listing.splitlines()]
     assert [row[0] for row in rows] == SHIPPED
     assert all(len(row) == 2 and len(row[1]) > 20 for row in rows), done.stdout
+    assert learned.startswith("shipped policies") and learned.rstrip().endswith(": darwin_slopes_quick")
+
+
+def test_a_shipped_policy_is_named_instead_of_a_path(tmp_path):
+    by_name = f3l("policy", "show", "darwin_slopes_quick", "--state", "s_frontal=-0.12,s_lateral=0", "--json",
+                  cwd=tmp_path)
+    by_path = f3l("policy", "show", ROOT / "learning_structures" / "policies" / "darwin_slopes_quick.npz",
+                  "--state", "s_frontal=-0.12,s_lateral=0", "--json", cwd=tmp_path)
+    assert by_name.returncode == 0, by_name.stderr
+    assert by_name.stdout == by_path.stdout and "O_hPitch" in by_name.stdout
+    unknown = f3l("walk", "--policy", "darwin_slopes_quik", "--duration", "1", cwd=tmp_path)
+    assert unknown.returncode != 0 and "nor a shipped policy (darwin_slopes_quick)" in unknown.stderr
+    assert list(tmp_path.iterdir()) == []
+    # evaluated by name, its report goes to reports/NAME in the working folder (not into the package)
+    done = f3l("evaluate", "darwin_slopes_quick", "--grid", "s_frontal=0:0:1", "--grid", "s_lateral=0:0:1",
+               "--option", "fade_s=1", "--option", "hold_s=1", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "reports" / "darwin_slopes_quick" / "grid.json").is_file()
 
 
 def test_a_shipped_name_works_outside_the_checkout(tmp_path):
