@@ -69,9 +69,12 @@ def provenance() -> dict:
             versions[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
             versions[name] = None
-    root = Path(__file__).resolve().parents[2]
+    root = Path(__file__).resolve().parents[2]  # the checkout, for an editable install
     git = {"commit": None, "dirty": None}
     try:
+        # only the package's own checkout: an installed package may sit in some other repository's folder
+        if not (root / ".git").exists() or not (root / "pyproject.toml").is_file():
+            raise FileNotFoundError(root / ".git")
         commit = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True,
                                 text=True, timeout=5)
         if commit.returncode == 0:
