@@ -66,7 +66,7 @@ def main() -> int:
     for name, kwargs in {**CHECKS, **HAND}.items():
         if args.only and not any(o in name for o in args.only):
             continue
-        r = episode.run(episode.EpisodeConfig(**kwargs, physics_hz=args.physics_hz, engine=args.engine,
+        r = episode.walk(episode.EpisodeConfig(**kwargs, physics_hz=args.physics_hz, engine=args.engine,
                                               solver_iterations=args.solver_iterations))
         s = r.summary()
         rows.append({"check": name, **{k: s[k] for k in ("fell", "fall_time", "distance_forward",

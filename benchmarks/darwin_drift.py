@@ -23,7 +23,7 @@ def walk(args: tuple[int, bool, float, float]) -> dict:
     from f3l_cli.sim.feedback import FeedbackSwitches
 
     seed, direction, servo, imu = args
-    result = episode.run(episode.EpisodeConfig(
+    result = episode.walk(episode.EpisodeConfig(
         duration_s=100.0, fade_s=0.0, switches=FeedbackSwitches(direction=direction),
         noise=episode.Noise(servo_rad=servo, imu_rad=imu, seed=seed)))
     return {"seed": seed, "direction_feedback": direction, **result.summary()}

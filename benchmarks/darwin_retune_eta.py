@@ -33,7 +33,7 @@ def main() -> int:
         row = {"scale": scale, "cells": []}
         for sf, sl in SLOPES:
             front_back = []
-            r = episode.run(episode.EpisodeConfig(s_frontal=sf, s_lateral=sl, fade_s=20.0, hold_s=10.0,
+            r = episode.walk(episode.EpisodeConfig(s_frontal=sf, s_lateral=sl, fade_s=20.0, hold_s=10.0,
                                                   params=params, switches=switches),
                             on_step=lambda s, fb=front_back: fb.append(s.pads.front_minus_back()))
             row["cells"].append({"s_frontal": sf, "s_lateral": sl, "cost": r.cost, "fell": r.fell,

@@ -106,7 +106,7 @@ def _walk(job):
     if "switches" in kwargs:
         from f3l_cli.sim.feedback import FeedbackSwitches
         kwargs = {**kwargs, "switches": FeedbackSwitches(**kwargs["switches"])}
-    r = episode.run(episode.EpisodeConfig(**kwargs))
+    r = episode.walk(episode.EpisodeConfig(**kwargs))
     return {"track": r.track[::25].tolist(), "times": r.times[::25].tolist(),
             "headings": np.degrees(r.headings[::25]).tolist(), "goals": np.degrees(r.goals[::25]).tolist(),
             "fell": r.fell, "fall_time": r.fall_time, "cost": r.cost}
@@ -215,7 +215,7 @@ def _pivot_walk(job):
     def adapt(sf, sl):
         state = {"s_frontal": float(np.clip(sf, -0.2, 0.2)), "s_lateral": float(np.clip(sl, -0.2, 0.2))}
         return policy.parameters_at(state)
-    r = episode.run(episode.EpisodeConfig(s_frontal=-slope, fade_s=20.0, hold_s=hold_s, heading_goal=goal,
+    r = episode.walk(episode.EpisodeConfig(s_frontal=-slope, fade_s=20.0, hold_s=hold_s, heading_goal=goal,
                                           adapt=adapt if use_policy else None))
     t = r.track[::25] - np.array(pivot)
     return {"direction": direction, "track": t.tolist(), "times": r.times[::25].tolist(),

@@ -292,14 +292,14 @@ def walk(
         on_step = _real_time(on_step, episode.CONTROL_DT)
     typer.echo(f"walking {config.duration:g} s (s_frontal {s_frontal:+.3f}, s_lateral {s_lateral:+.3f}) ...", err=True)
     try:
-        result = episode.run(config, on_step=on_step)
+        result = episode.walk(config, on_step=on_step)
         summary = _summary(result, config.duration)
         if recorder is not None:
             recorder.result(summary)
         walks = [("policy" if policy else "walk", result)]
         if compare:
             typer.echo("walking the same episode with the defaults ...", err=True)
-            defaults = episode.run(replace(config, params=dict(explicit), adapt=None))
+            defaults = episode.walk(replace(config, params=dict(explicit), adapt=None))
             walks.append(("defaults", defaults))
     except KeyboardInterrupt:
         kept = f"; {record} holds the walk up to the stop" if record is not None else ""

@@ -25,7 +25,7 @@ from f3l_cli.sim.walker import ADAPT_STEPS, START_S, UPPER_BODY_POSTURE, Walker,
 
 __all__ = ["ADAPT_STEPS", "CONTROL_DT", "START_S", "UPPER_BODY_POSTURE", "Episode", "EpisodeConfig",
            "EpisodeResult", "Noise", "StepSample", "around_pivot", "constant_heading", "faced_slopes",
-           "heading_schedule", "run"]
+           "heading_schedule", "walk"]
 
 CONTROL_DT = cost_mod.CONTROL_DT
 
@@ -118,7 +118,7 @@ class EpisodeResult:
 
 class Episode:
     """One episode from a fresh world, advanced a control step at a time (`step`), so that two
-    episodes can take turns in one process; `run` is the whole of it."""
+    episodes can take turns in one process; `walk` is the whole of it."""
 
     def __init__(self, config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = None):
         self._wall0 = time.perf_counter()
@@ -210,6 +210,6 @@ class Episode:
             sim_seconds=times[-1], wall_seconds=time.perf_counter() - self._wall0, profile=dict(self.profile))
 
 
-def run(config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = None) -> EpisodeResult:
+def walk(config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = None) -> EpisodeResult:
     """Simulate one episode from a fresh world; nothing carries over from an earlier one."""
     return Episode(config, on_step).result()

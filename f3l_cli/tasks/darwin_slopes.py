@@ -92,7 +92,7 @@ class DarwinSlopes:
         """The full episode result (trajectory, fall, cost) for one rollout."""
         from f3l_cli.sim import episode
 
-        return episode.run(self.config(state, params, rng))
+        return episode.walk(self.config(state, params, rng))
 
     def cost(self, state, params, *, rng: np.random.Generator | None = None) -> float:
         """C_final of section 5.3.3 for walking the slope `state` with absolute `params`, with the

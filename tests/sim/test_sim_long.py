@@ -12,7 +12,7 @@ pytestmark = pytest.mark.slow
 
 @pytest.fixture(scope="module")
 def flat():
-    return episode.run(episode.EpisodeConfig(duration_s=100.0, fade_s=0.0))
+    return episode.walk(episode.EpisodeConfig(duration_s=100.0, fade_s=0.0))
 
 
 def test_flat_ground_100_s_all_feedback(flat):
@@ -22,20 +22,20 @@ def test_flat_ground_100_s_all_feedback(flat):
 
 
 def test_without_direction_feedback_the_heading_drifts_more(flat):
-    open_loop = episode.run(episode.EpisodeConfig(duration_s=100.0, fade_s=0.0,
+    open_loop = episode.walk(episode.EpisodeConfig(duration_s=100.0, fade_s=0.0,
                                                   switches=FeedbackSwitches(direction=False)))
     drift = max(abs(math.degrees(h)) for h in open_loop.headings)
     assert drift > max(abs(math.degrees(h)) for h in flat.headings)
 
 
 def test_turning_to_a_30_degree_goal_in_60_s():
-    r = episode.run(episode.EpisodeConfig(duration_s=60.0, fade_s=0.0, heading_goal=episode.constant_heading(30)))
+    r = episode.walk(episode.EpisodeConfig(duration_s=60.0, fade_s=0.0, heading_goal=episode.constant_heading(30)))
     assert not r.fell
     assert abs(r.final_heading_error_deg) <= 10.0
 
 
 @pytest.mark.parametrize("sf, sl", [(0.02, 0), (-0.02, 0), (0, 0.02), (0, -0.02)])
 def test_gentle_slopes_walk_the_whole_episode_near_the_flat_cost(sf, sl, flat):
-    r = episode.run(episode.EpisodeConfig(s_frontal=sf, s_lateral=sl))
+    r = episode.walk(episode.EpisodeConfig(s_frontal=sf, s_lateral=sl))
     assert not r.fell
     assert r.cost < 1.5 * flat.cost

@@ -158,7 +158,7 @@ def test_a_diverging_state_is_a_simulation_error(tmp_path, monkeypatch, caplog):
         sim.step([0.0] * len(sim.joint_names), 2.5)
     assert "unstable" in caplog.text and not list(tmp_path.iterdir())  # logged, no MUJOCO_LOG.TXT
     with pytest.raises(InputError, match="headless"):
-        episode.run(episode.EpisodeConfig(duration_s=1.0, gui=True, **MJ))
+        episode.walk(episode.EpisodeConfig(duration_s=1.0, gui=True, **MJ))
 
 
 def digest(r):
@@ -173,12 +173,12 @@ def test_a_rollout_is_bit_identical_whatever_ran_before_it_in_the_process():
 
     config = episode.EpisodeConfig(s_frontal=0.05, s_lateral=-0.04, fade_s=2.0, hold_s=1.0,
                                    noise=episode.Noise(servo_rad=0.01, imu_rad=0.005, seed=2), **MJ)
-    result = episode.run(config)
+    result = episode.walk(config)
     first = digest(result)
-    episode.run(episode.EpisodeConfig(duration_s=1.5, fade_s=0.0, rigid_upper=False, physics_hz=1000.0, **MJ))
-    episode.run(episode.EpisodeConfig(duration_s=1.0, s_lateral=0.3, fade_s=0.5, solver_iterations=5, **MJ))
-    episode.run(episode.EpisodeConfig(duration_s=1.0))  # PyBullet in between
-    assert digest(episode.run(config)) == first
+    episode.walk(episode.EpisodeConfig(duration_s=1.5, fade_s=0.0, rigid_upper=False, physics_hz=1000.0, **MJ))
+    episode.walk(episode.EpisodeConfig(duration_s=1.0, s_lateral=0.3, fade_s=0.5, solver_iterations=5, **MJ))
+    episode.walk(episode.EpisodeConfig(duration_s=1.0))  # PyBullet in between
+    assert digest(episode.walk(config)) == first
     # and in a fresh process, through the command line: the same numbers to the last bit
     done = subprocess.run([sys.executable, "-m", "f3l_cli", "walk", "--engine", "mujoco", "--s-frontal", "0.05",
                            "--s-lateral", "-0.04", "--fade", "2", "--hold", "1", "--servo-noise", "0.01",
@@ -205,7 +205,7 @@ def test_the_task_runs_on_mujoco_and_refuses_unknown_engines():
 
 @pytest.fixture(scope="module")
 def flat():
-    return episode.run(episode.EpisodeConfig(duration_s=100.0, fade_s=0.0, **MJ))
+    return episode.walk(episode.EpisodeConfig(duration_s=100.0, fade_s=0.0, **MJ))
 
 
 def test_flat_ground_100_s_without_a_fall(flat):
@@ -215,7 +215,7 @@ def test_flat_ground_100_s_without_a_fall(flat):
 
 
 def test_turning_to_a_30_degree_goal_in_60_s():
-    r = episode.run(episode.EpisodeConfig(duration_s=60.0, fade_s=0.0, heading_goal=episode.constant_heading(30), **MJ))
+    r = episode.walk(episode.EpisodeConfig(duration_s=60.0, fade_s=0.0, heading_goal=episode.constant_heading(30), **MJ))
     assert not r.fell
     assert abs(r.final_heading_error_deg) <= 10.0
 
@@ -224,19 +224,19 @@ def test_turning_to_a_30_degree_goal_in_60_s():
 def test_a_turn_sign_sets_the_turning_direction(a_turn, sign):
     from f3l_cli.sim.feedback import FeedbackSwitches
 
-    r = episode.run(episode.EpisodeConfig(duration_s=8.0, fade_s=0.0, params={"A_turn": a_turn},
+    r = episode.walk(episode.EpisodeConfig(duration_s=8.0, fade_s=0.0, params={"A_turn": a_turn},
                                           switches=FeedbackSwitches(direction=False), **MJ))
     assert sign * math.degrees(r.headings[-1]) > 20  # A_turn > 0 turns left, as on PyBullet
 
 
 def test_a_steep_uphill_is_harder_than_flat_ground(flat):
-    assert episode.run(episode.EpisodeConfig(s_frontal=-0.16, **MJ)).cost > 2 * flat.cost
+    assert episode.walk(episode.EpisodeConfig(s_frontal=-0.16, **MJ)).cost > 2 * flat.cost
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("sf, sl", [(0.02, 0), (-0.02, 0), (0, 0.02), (0, -0.02)])
 def test_gentle_slopes_walk_the_whole_episode_near_the_flat_cost(sf, sl, flat):
-    r = episode.run(episode.EpisodeConfig(s_frontal=sf, s_lateral=sl, **MJ))
+    r = episode.walk(episode.EpisodeConfig(s_frontal=sf, s_lateral=sl, **MJ))
     assert not r.fell
     assert r.cost < 1.5 * flat.cost
 

@@ -84,21 +84,21 @@ def steps_digest(samples) -> str:
 
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_pybullet_episode_is_bit_identical_to_the_recorded_one(name):
-    got = digest(episode.run(episode.EpisodeConfig(**CASES[name])))
+    got = digest(episode.walk(episode.EpisodeConfig(**CASES[name])))
     assert got == GOLDEN[name]
 
 
 def test_pybullet_step_samples_are_bit_identical_to_the_recorded_ones():
     samples = []
-    episode.run(episode.EpisodeConfig(duration_s=1.0, fade_s=0.0, s_lateral=0.05), on_step=samples.append)
+    episode.walk(episode.EpisodeConfig(duration_s=1.0, fade_s=0.0, s_lateral=0.05), on_step=samples.append)
     assert steps_digest(samples) == (STEPS_GOLDEN, FRAMES)
 
 
 if __name__ == "__main__":  # prints the digests of the code as it is (how GOLDEN was recorded)
     import json
 
-    print(json.dumps({name: digest(episode.run(episode.EpisodeConfig(**kw))) for name, kw in CASES.items()},
+    print(json.dumps({name: digest(episode.walk(episode.EpisodeConfig(**kw))) for name, kw in CASES.items()},
                      indent=1))
     samples = []
-    episode.run(episode.EpisodeConfig(duration_s=1.0, fade_s=0.0, s_lateral=0.05), on_step=samples.append)
+    episode.walk(episode.EpisodeConfig(duration_s=1.0, fade_s=0.0, s_lateral=0.05), on_step=samples.append)
     print(json.dumps(steps_digest(samples)))

@@ -13,7 +13,7 @@ OPEN_LOOP = FeedbackSwitches(direction=False)
 
 def walk(seconds, params=None, switches=FeedbackSwitches(), **kw):
     samples = []
-    result = episode.run(episode.EpisodeConfig(duration_s=seconds, fade_s=0.0, params=params or {},
+    result = episode.walk(episode.EpisodeConfig(duration_s=seconds, fade_s=0.0, params=params or {},
                                                switches=switches, **kw), on_step=samples.append)
     return result, samples
 
