@@ -30,7 +30,6 @@ from typing import Any
 
 import numpy as np
 from pydantic import Field
-from scipy.optimize import minimize
 
 from f3l_cli.crkr.linear_gaussian import LinearGaussianUnit, PeerSettings, weighted_ridge
 
@@ -86,6 +85,7 @@ def reps_weights(R: np.ndarray, Psi: np.ndarray, epsilon: float) -> np.ndarray:
     Pw = whitened(Psi)
     x0 = np.concatenate([[1.0], np.zeros(Pw.shape[1])])
     bounds = [(ETA_MIN, None)] + [(None, None)] * Pw.shape[1]
+    from scipy.optimize import minimize  # imported when a C-REPS unit first updates (~0.1 s)
     x = minimize(dual, x0, args=(Rs, Pw, epsilon), jac=True, method="L-BFGS-B", bounds=bounds,
                  options={"gtol": GTOL, "ftol": 0.0}).x
     delta = (Rs - Pw @ x[1:]) / x[0]

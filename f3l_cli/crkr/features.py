@@ -23,7 +23,6 @@ import itertools
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.distance import cdist
 
 from f3l_cli.crkr.kernels import register_kernel
 from f3l_cli.errors import SettingsError
@@ -59,6 +58,7 @@ class NormalisedRBFFeatures:
     name = "normalised_rbf"
 
     def gram(self, X: np.ndarray, C: np.ndarray) -> np.ndarray:
+        from scipy.spatial.distance import cdist  # imported when first used, as in kernels.py
         Z, P = _z(X, C)
         d2 = cdist(Z, P, "sqeuclidean")
         d2 -= d2.min(axis=1, keepdims=True)

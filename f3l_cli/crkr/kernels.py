@@ -12,7 +12,6 @@ from dataclasses import asdict, dataclass
 from typing import Protocol
 
 import numpy as np
-from scipy.spatial.distance import cdist
 
 from f3l_cli.errors import SettingsError
 
@@ -51,6 +50,7 @@ class GaussianKernel:
             diff = X - Y
             d2 = np.einsum("ij,ij->i", diff, diff)[:, None]
         else:
+            from scipy.spatial.distance import cdist  # scipy.spatial: ~0.25 s to import, here when first used
             d2 = cdist(X, Y, "sqeuclidean")
         d2 *= -0.5 / (self.std_dev * self.std_dev)
         np.exp(d2, out=d2)

@@ -124,7 +124,7 @@ def test_faulty_task_records_failures_and_keeps_learning(project):
     assert json.loads((cwd / "run2" / "run.json").read_text())["status"] == "FAILED"
 
 
-@pytest.mark.parametrize("edit,fragment", [
+BROKEN = [
     (("samplesToStop: 600", "samplesToStop: 600, lambdaa: 1"), "steps.1.settings.lambdaa: unknown setting"),
     (("mytask:Reach", "mytask:Nope"), "has no 'Nope'"),
     (("mytask:Reach", "nosuchmodule:Reach"), "cannot import 'nosuchmodule'"),
@@ -136,7 +136,24 @@ def test_faulty_task_records_failures_and_keeps_learning(project):
     (("{learn: [amplitude, bowl],", "{learn: [amplitude, bowl], ranges: {w: [0, 3]},"), "outside the task's range"),
     (("seed: 5", "seed: 5\nseed: 6"), "duplicate key"),
     (("name: reach", "name: [reach"), "not valid YAML"),
-])
+]
+
+
+@pytest.mark.parametrize("edit,fragment", BROKEN)
+def test_broken_structures_are_refused_with_what_to_fix(project, edit, fragment, monkeypatch):
+    """What the compiler says (in this process); the command line's side of it is the test below."""
+    from f3l_cli.errors import F3lError
+    from f3l_cli.f3l.compiler import compile_file
+    folder, _ = project
+    monkeypatch.delitem(sys.modules, "mytask", raising=False)  # this test's copy of the user module
+    (folder / "broken.yaml").write_text(STRUCTURE.replace(*edit))
+    with pytest.raises(F3lError) as refused:
+        compile_file(folder / "broken.yaml")
+    assert fragment in str(refused.value)
+    monkeypatch.delitem(sys.modules, "mytask", raising=False)
+
+
+@pytest.mark.parametrize("edit,fragment", [BROKEN[0], BROKEN[2], BROKEN[-1]])  # a setting, a task module, YAML
 def test_broken_structures_are_refused_without_traceback(project, edit, fragment):
     folder, cwd = project
     (folder / "broken.yaml").write_text(STRUCTURE.replace(*edit))

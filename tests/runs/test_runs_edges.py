@@ -59,12 +59,24 @@ def cut(path: Path, fraction: float) -> None:
 
 
 # -- 1. evaluation grids: bounded, each state once, one point means one value ---------------------
-@pytest.mark.parametrize("grid, message", [
+GRIDS = [
     (["s_frontal=-0.1:0.1:100000000"], "at most 40000"),
     (["s_frontal=-0.1:0.1:300", "s_lateral=-0.1:0.1:300"], "300 x 300 cells = 90000"),
     (["s_frontal=0:0.1:2", "s_frontal=0:0.1:3"], "s_frontal is given twice"),
-    (["s_frontal=-0.1:0.1:1"], "N=1 is a single point, but LO and HI differ")])
-def test_an_evaluation_grid_that_cannot_be_meant_is_refused_at_once(finished, grid, message, one_error_line):
+    (["s_frontal=-0.1:0.1:1"], "N=1 is a single point, but LO and HI differ")]
+
+
+@pytest.mark.parametrize("grid, message", GRIDS)
+def test_an_evaluation_grid_that_cannot_be_meant_is_refused_at_once(finished, grid, message):
+    from f3l_cli.errors import StructureError
+    from f3l_cli.reports.evaluate import evaluate
+    with pytest.raises(StructureError, match=message):
+        evaluate(finished, grid=grid, show=False)
+    assert not (finished / "reports").exists()
+
+
+def test_a_refused_grid_is_one_error_line_from_the_command(finished, one_error_line):
+    grid, message = GRIDS[1]
     proc = f3l("evaluate", finished, *[a for g in grid for a in ("--grid", g)])
     assert proc.returncode == 2
     one_error_line(proc, message)
@@ -72,7 +84,7 @@ def test_an_evaluation_grid_that_cannot_be_meant_is_refused_at_once(finished, gr
 
 
 # -- 2. a recording that lost rollouts is not reported complete ------------------------------------
-@pytest.mark.parametrize("damage", ["truncate", "delete"])
+@pytest.mark.parametrize("damage", ["truncate", pytest.param("delete", marks=pytest.mark.thorough)])
 def test_a_recording_that_lost_rollouts_before_a_resume_says_so(finished, tmp_path, damage):
     run_dir = interrupted_copy(finished, tmp_path)
     told = sum(s["rollouts"] for s in inspect(finished)["steps"].values() if s["kind"] == "learn")

@@ -151,8 +151,9 @@ def test_second_run_into_a_run_directory_is_refused(tmp_path):
         resume = f3l("resume", run_dir, check=False)
         assert resume.returncode != 0 and "busy" in resume.stderr
     finally:
+        proc.send_signal(signal.SIGINT)  # the first run was not disturbed: it stops as asked, not before
         proc.wait(timeout=60)
-    assert proc.returncode == 0
+    assert proc.returncode == 130
     again = f3l("run", STRUCTURE, "--run-dir", run_dir, check=False)
     assert again.returncode != 0 and "already holds a run" in again.stderr
 
