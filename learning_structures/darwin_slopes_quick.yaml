@@ -103,6 +103,40 @@ steps:
     fixed: [frontalA, frontalB, lateralA, lateralB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
     settings: {varianceMultiplier: 6, kernelStdDev: 0.06, samplesToStop: 240, testStates: 3}
+    # [7] On the uphill diagonals no scanned gait walks up (every walking one turns round), and
+    # frontalA's hip lean, learned at s_lateral = 0, makes the robot fall there: omniA starts from
+    # hints that cancel frontalA's change where, in the training episode, the full change falls and
+    # none of it does not (the values: minus frontalA at that s_frontal, as step 1 learns it), and
+    # from zero hints (keep frontalA) on the uphill column, the cells where the full change walks
+    # and the rows s_frontal = -0.04 and 0, so that the cancelling does not spread there through
+    # the kernel (26 hints; 150 x 0.002 regularizes them as in step 1).
+    hints:
+      omniA:
+        - {state: {s_frontal: -0.16, s_lateral: -0.16}, parameters: {O_hPitch: 38.1, O_kPitch: 7.1, O_aPitch: 0.6}, cost: 0.002}
+        - {state: {s_frontal: -0.16, s_lateral: -0.08}, parameters: {O_hPitch: 38.1, O_kPitch: 7.1, O_aPitch: 0.6}, cost: 0.002}
+        - {state: {s_frontal: -0.16, s_lateral: +0.08}, parameters: {O_hPitch: 38.1, O_kPitch: 7.1, O_aPitch: 0.6}, cost: 0.002}
+        - {state: {s_frontal: -0.16, s_lateral: +0.16}, parameters: {O_hPitch: 38.1, O_kPitch: 7.1, O_aPitch: 0.6}, cost: 0.002}
+        - {state: {s_frontal: -0.12, s_lateral: -0.16}, parameters: {O_hPitch: 37.7, O_kPitch: 6.4, O_aPitch: 3.6}, cost: 0.002}
+        - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {O_hPitch: 37.7, O_kPitch: 6.4, O_aPitch: 3.6}, cost: 0.002}
+        - {state: {s_frontal: -0.12, s_lateral: +0.08}, parameters: {O_hPitch: 37.7, O_kPitch: 6.4, O_aPitch: 3.6}, cost: 0.002}
+        - {state: {s_frontal: -0.12, s_lateral: +0.16}, parameters: {O_hPitch: 37.7, O_kPitch: 6.4, O_aPitch: 3.6}, cost: 0.002}
+        - {state: {s_frontal: -0.08, s_lateral: -0.16}, parameters: {O_hPitch: 28.3, O_kPitch: 6.9, O_aPitch: 5.7}, cost: 0.002}
+        - {state: {s_frontal: -0.08, s_lateral: +0.16}, parameters: {O_hPitch: 28.3, O_kPitch: 6.9, O_aPitch: 5.7}, cost: 0.002}
+        - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: -0.12, s_lateral: +0.00}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: -0.08, s_lateral: +0.00}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: -0.08, s_lateral: -0.08}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: -0.08, s_lateral: +0.08}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: -0.04, s_lateral: +0.00}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: -0.04, s_lateral: -0.08}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: -0.04, s_lateral: +0.08}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: -0.04, s_lateral: -0.16}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: -0.04, s_lateral: +0.16}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: 0.00, s_lateral: +0.00}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: 0.00, s_lateral: -0.08}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: 0.00, s_lateral: +0.08}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: 0.00, s_lateral: -0.16}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
+        - {state: {s_frontal: 0.00, s_lateral: +0.16}, parameters: {O_hPitch: 0, O_kPitch: 0, O_aPitch: 0}, cost: 0.002}
   "5.2":
     after: ["5.1"]
     learn: [omniA, omniB]
