@@ -69,12 +69,17 @@ def provenance() -> dict:
             versions[name] = metadata.version(name)
         except metadata.PackageNotFoundError:
             versions[name] = None
-    root = Path(__file__).resolve().parents[2]  # the checkout, for an editable install
+    return {"host": socket.gethostname(), "platform": platform.platform(), "python": sys.version.split()[0],
+            "packages": versions, "git": _checkout_revision(Path(__file__).resolve().parents[2])}
+
+
+def _checkout_revision(root: Path) -> dict:
+    """The commit of the package's own checkout (an editable install); none for an installed
+    package, which may sit inside some other repository's folder."""
     git = {"commit": None, "dirty": None}
+    if not ((root / ".git").exists() and (root / "pyproject.toml").is_file()):
+        return git
     try:
-        # only the package's own checkout: an installed package may sit in some other repository's folder
-        if not (root / ".git").exists() or not (root / "pyproject.toml").is_file():
-            raise FileNotFoundError(root / ".git")
         commit = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True,
                                 text=True, timeout=5)
         if commit.returncode == 0:
@@ -83,8 +88,7 @@ def provenance() -> dict:
             git = {"commit": commit.stdout.strip(), "dirty": bool(status.stdout.strip())}
     except (OSError, subprocess.SubprocessError):
         pass
-    return {"host": socket.gethostname(), "platform": platform.platform(), "python": sys.version.split()[0],
-            "packages": versions, "git": git}
+    return git
 
 
 class RunDir:

@@ -115,3 +115,14 @@ def test_help_offers_shell_completion_and_flags_take_no_value():
     # the shell named, not detected: detection reads the parent processes, and finds none under nohup or CI
     completion = f3l("--show-completion", "bash", env={**ENV, "_TYPER_COMPLETE_TEST_DISABLE_SHELL_DETECTION": "1"})
     assert completion.returncode == 0 and "complete" in completion.stdout
+
+
+def test_an_installed_package_inside_another_repository_names_no_revision(tmp_path):
+    """`--version` and run.json name the package's own checkout only: a wheel installed into a
+    venv that lies inside some other git repository does not report that repository's commit."""
+    from f3l_cli.runs.rundir import _checkout_revision
+    subprocess.run(["git", "init", "-q", str(tmp_path)], check=True)
+    subprocess.run(["git", "-C", str(tmp_path), "-c", "user.name=someone", "-c", "user.email=someone@example.org",
+                    "commit", "-q", "--allow-empty", "-m", "their project"], check=True)
+    assert _checkout_revision(tmp_path) == {"commit": None, "dirty": None}
+    assert _checkout_revision(Path(__file__).resolve().parents[2])["commit"]  # this checkout
