@@ -104,7 +104,7 @@ def test_grid(plan: Plan, step: LearnStep, points: int) -> np.ndarray:
     return np.array(list(itertools.product(*axes)), dtype=float)
 
 
-class StepRun:
+class RolloutLoop:
     """The rollout loop of one learning step; all its state is in ``state_dict``."""
 
     def __init__(self, plan: Plan, step: LearnStep, inputs: dict[str, Primitive], frame: TaskFrame,

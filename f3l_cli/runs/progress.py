@@ -36,21 +36,21 @@ def report_every() -> float:
     return value if math.isfinite(value) and value > 0 else DEFAULT_EVERY_S
 
 
-def rollouts_left(plan, completed: set, runs: dict) -> float:
+def rollouts_left(plan, completed: set, loops: dict) -> float:
     """Rollouts the run still needs, tests included: per learning step, the samples it lacks
     times the rollouts it has spent per accepted sample so far (the run's ratio for a step that
     has not started, or has fewer than 10 samples; 1 before any)."""
-    spent = sum(r.rollouts for r in runs.values())
-    accepted = sum(r.new_samples for r in runs.values())
+    spent = sum(r.rollouts for r in loops.values())
+    accepted = sum(r.new_samples for r in loops.values())
     overall = spent / accepted if accepted >= 10 else 1.0
     left = 0.0
     for step in plan.learn_steps:
         if step.id in completed:
             continue
         st = step.settings
-        run = runs.get(step.id)
-        ratio = run.rollouts / run.new_samples if run is not None and run.new_samples >= 10 else overall
-        need = max(st.samplesToStop - (run.new_samples if run is not None else 0), 0)
+        loop = loops.get(step.id)
+        ratio = loop.rollouts / loop.new_samples if loop is not None and loop.new_samples >= 10 else overall
+        need = max(st.samplesToStop - (loop.new_samples if loop is not None else 0), 0)
         rollouts = min(need * ratio, st.maxRollouts or math.inf)
         if st.testEvery:
             free = sum(lo != hi for lo, hi in step.ranges)
@@ -126,13 +126,13 @@ class StepProgress(_Reporter):
         self._last = self._started
         self._every = report_every()
 
-    def add(self, step, run) -> None:
+    def add(self, step, loop) -> None:
         learn = "+".join(u.primitive for u in step.learn)
         self._tasks[step.id] = self._bar.add_task(
-            "", total=step.settings.samplesToStop, completed=min(run.new_samples, step.settings.samplesToStop),
-            step=step.id, learn=learn, rollouts=run.rollouts, rate=0.0, cost="-", rejected=run.rejected,
-            failed=run.failed)
-        self._t0[step.id] = (time.perf_counter(), run.rollouts)
+            "", total=step.settings.samplesToStop, completed=min(loop.new_samples, step.settings.samplesToStop),
+            step=step.id, learn=learn, rollouts=loop.rollouts, rate=0.0, cost="-", rejected=loop.rejected,
+            failed=loop.failed)
+        self._t0[step.id] = (time.perf_counter(), loop.rollouts)
 
     def first_test(self, step_id: str, points: int) -> str:
         """Said at once when a step's first test batch starts: before it ends (a minute or more of
@@ -141,14 +141,14 @@ class StepProgress(_Reporter):
         self._emit(line)
         return line
 
-    def update(self, run, active) -> None:
-        sid = run.step.id
+    def update(self, loop, active) -> None:
+        sid = loop.step.id
         t0, r0 = self._t0[sid]
         elapsed = max(time.perf_counter() - t0, 1e-9)
         costs = [c for c in active.recent if c is not None]
-        self._bar.update(self._tasks[sid], completed=min(run.new_samples, run.settings.samplesToStop),
-                         rollouts=run.rollouts, rate=(run.rollouts - r0) / elapsed,
-                         cost=f"{np.mean(costs):.3g}" if costs else "-", rejected=run.rejected, failed=run.failed)
+        self._bar.update(self._tasks[sid], completed=min(loop.new_samples, loop.settings.samplesToStop),
+                         rollouts=loop.rollouts, rate=(loop.rollouts - r0) / elapsed,
+                         cost=f"{np.mean(costs):.3g}" if costs else "-", rejected=loop.rejected, failed=loop.failed)
 
     def overall(self, evaluated: int, left: float) -> str:
         """The run's line: `evaluated` rollouts run in this session (replayed ones not counted),
@@ -174,13 +174,13 @@ class StepProgress(_Reporter):
         return (f"step {f['step']} {f['learn']}: {task.completed:.0f}/{task.total:.0f} samples, {f['rollouts']} "
                 f"rollouts ({f['rate']:.2f}/s), cost {f['cost']}, rejected {f['rejected']}, failed {f['failed']}")
 
-    def finish(self, run) -> None:
-        sid = run.step.id
+    def finish(self, loop) -> None:
+        sid = loop.step.id
         t0, r0 = self._t0[sid]
         elapsed = time.perf_counter() - t0
-        self._bar.update(self._tasks[sid], completed=run.settings.samplesToStop)
-        curve = f", test cost {run.curve[0].cost:.4g} -> {run.curve[-1].cost:.4g}" if run.curve else ""
-        line = (f"step {sid} done: {run.rollouts} rollouts ({run.rejected} rejected, {run.failed} failed) "
+        self._bar.update(self._tasks[sid], completed=loop.settings.samplesToStop)
+        curve = f", test cost {loop.curve[0].cost:.4g} -> {loop.curve[-1].cost:.4g}" if loop.curve else ""
+        line = (f"step {sid} done: {loop.rollouts} rollouts ({loop.rejected} rejected, {loop.failed} failed) "
                 f"in {elapsed:.1f}s{curve}")
         if self.live:
             self._bar.console.print(line)

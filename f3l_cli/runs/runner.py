@@ -24,7 +24,7 @@ import numpy as np
 from f3l_cli.errors import Interrupted
 from f3l_cli.f3l.operations import branch, merge
 from f3l_cli.f3l.curve import curve_points
-from f3l_cli.f3l.step import Batch, StepRun, TaskFrame
+from f3l_cli.f3l.step import Batch, RolloutLoop, TaskFrame
 from f3l_cli.f3l.plan import BranchStep, LearnStep, Manipulation, Plan
 from f3l_cli.runs.run_log import ROLLOUT, TEST, RunRecorder
 from f3l_cli.runs.progress import rollouts_left
@@ -65,7 +65,7 @@ class StopSignals:
 
 @dataclass
 class _Active:
-    run: StepRun
+    loop: RolloutLoop
     batch: Batch | None = None
     futures: list[Future] = field(default_factory=list)
     last_checkpoint: int = 0
@@ -108,7 +108,7 @@ class Runner:
                     completed.add(sid)
             if self.progress:
                 self.progress.overall(self.evaluated, rollouts_left(self.plan, completed,
-                                                                    {s: a.run for s, a in active.items()}))
+                                                                    {s: a.loop for s, a in active.items()}))
 
     def _start_ready(self, completed: set, active: dict) -> None:
         changed = True
@@ -127,49 +127,49 @@ class Runner:
     def _start(self, step: LearnStep) -> _Active:
         inputs = {name: self.rundir.primitive(version, name) for name, version in step.mix if version}
         restore = self.rundir.load_checkpoint(step.id)
-        run = StepRun(self.plan, step, inputs, self.frame, restore)
-        a = _Active(run, last_checkpoint=run.rollouts)
-        self.recorder.event(step.id, "resumed" if restore else "started", run.rollouts)
+        loop = RolloutLoop(self.plan, step, inputs, self.frame, restore)
+        a = _Active(loop, last_checkpoint=loop.rollouts)
+        self.recorder.event(step.id, "resumed" if restore else "started", loop.rollouts)
         if self.progress:
-            self.progress.add(step, run)
+            self.progress.add(step, loop)
         self._schedule(a)
         return a
 
     def _schedule(self, a: _Active) -> None:
-        run = a.run
-        if run.test_due:
-            a.batch = run.test_batch()
-            if self.progress and not run.curve:
-                self.progress.first_test(run.step.id, len(a.batch.states))
-        elif not run.done:
-            a.batch = run.ask()
+        loop = a.loop
+        if loop.test_due:
+            a.batch = loop.test_batch()
+            if self.progress and not loop.curve:
+                self.progress.first_test(loop.step.id, len(a.batch.states))
+        elif not loop.done:
+            a.batch = loop.ask()
         else:
             a.batch, a.futures = None, []
             return
-        a.futures = self._submit(run.step.id, a.batch, run.rollouts)
+        a.futures = self._submit(loop.step.id, a.batch, loop.rollouts)
 
     def _advance(self, a: _Active) -> bool:
         """Tell a finished batch, record and checkpoint; True when the step is complete."""
-        run, batch = a.run, a.batch
+        loop, batch = a.loop, a.batch
         if batch is not None:
             outcomes = [f.result() for f in a.futures]
             if batch.test:
-                run.tell_test(outcomes)
-                self.recorder.write(TEST, {"step": run.step.id, "rollouts": run.rollouts,
-                                           "mean_cost": run.curve[-1].cost, "failed": run.curve[-1].failed,
+                loop.tell_test(outcomes)
+                self.recorder.write(TEST, {"step": loop.step.id, "rollouts": loop.rollouts,
+                                           "mean_cost": loop.curve[-1].cost, "failed": loop.curve[-1].failed,
                                            "costs": [o.cost for o in outcomes]})
             else:
-                records = run.tell(batch, outcomes)
-                self._record(run, batch, records, outcomes)
-                run.check_failures(records)
+                records = loop.tell(batch, outcomes)
+                self._record(loop, batch, records, outcomes)
+                loop.check_failures(records)
                 a.recent.extend(o.cost for o in outcomes)
-                every = run.settings.checkpointEvery
-                if run.rollouts // every > a.last_checkpoint // every:
+                every = loop.settings.checkpointEvery
+                if loop.rollouts // every > a.last_checkpoint // every:
                     self.recorder.flush()
                     self._checkpoint(a)
             self.recorder.flush()
             if self.progress:
-                self.progress.update(run, a)
+                self.progress.update(loop, a)
         self._schedule(a)
         if a.batch is None:
             self._finish(a)
@@ -206,12 +206,12 @@ class Runner:
     def _named(names, values) -> dict:
         return {n: float(v) for n, v in zip(names, values)}
 
-    def _record(self, run: StepRun, batch: Batch, records: list[dict], outcomes: list[Outcome]) -> None:
+    def _record(self, loop: RolloutLoop, batch: Batch, records: list[dict], outcomes: list[Outcome]) -> None:
         absolute = self.frame.absolute(batch.offsets)
-        names = [u.primitive for u in run.step.learn]
+        names = [u.primitive for u in loop.step.learn]
         for j, (record, outcome) in enumerate(zip(records, outcomes)):
             self.recorder.write(ROLLOUT, {
-                "step": run.step.id, "index": record["index"],
+                "step": loop.step.id, "index": record["index"],
                 "state": self._named(self.plan.states, batch.states[j]),
                 "parameters": self._named(self.plan.parameters, absolute[j]),
                 "residuals": {n: [float(v) for v in r[j]] for n, r in zip(names, batch.residuals)},
@@ -221,27 +221,27 @@ class Runner:
                 **({"traceback": outcome.traceback} if outcome.traceback else {})})
             if outcome.traceback and self.log is not None and self.tracebacks < MAX_LOGGED_TRACEBACKS:
                 self.tracebacks += 1
-                self.log.keep(f"step {run.step.id} rollout {record['index']} failed: {outcome.error}\n"
+                self.log.keep(f"step {loop.step.id} rollout {record['index']} failed: {outcome.error}\n"
                               f"{outcome.traceback.rstrip()}")
 
     # -- checkpoints, results, interruption ----------------------------------------------------
     def _checkpoint(self, a: _Active) -> None:
-        arrays, meta = a.run.state_dict()
-        self.rundir.save_checkpoint(a.run.step.id, arrays, meta)
-        a.last_checkpoint = a.run.rollouts
+        arrays, meta = a.loop.state_dict()
+        self.rundir.save_checkpoint(a.loop.step.id, arrays, meta)
+        a.last_checkpoint = a.loop.rollouts
 
     def _finish(self, a: _Active) -> None:
-        run = a.run
+        loop = a.loop
         self._checkpoint(a)  # the final state, before rounds are closed
-        primitives = run.finish()
-        self.rundir.write_result(run.step.id, primitives, {
-            "step": run.step.id, "kind": "learn", "completed": utc_now(), "rollouts": run.rollouts,
-            "failed": run.failed, "rejected": run.rejected, "samples": run.new_samples,
-            "curve": run.curve, "wall_s_last_session": time.perf_counter() - a.started})
-        self.recorder.primitives(run.step.id, primitives, self.rundir.result_dir(run.step.id))
-        self.recorder.event(run.step.id, "completed", run.rollouts)
+        primitives = loop.finish()
+        self.rundir.write_result(loop.step.id, primitives, {
+            "step": loop.step.id, "kind": "learn", "completed": utc_now(), "rollouts": loop.rollouts,
+            "failed": loop.failed, "rejected": loop.rejected, "samples": loop.new_samples,
+            "curve": loop.curve, "wall_s_last_session": time.perf_counter() - a.started})
+        self.recorder.primitives(loop.step.id, primitives, self.rundir.result_dir(loop.step.id))
+        self.recorder.event(loop.step.id, "completed", loop.rollouts)
         if self.progress:
-            self.progress.finish(run)
+            self.progress.finish(loop)
 
     def _manipulate(self, step: Manipulation) -> None:
         inputs = [self.rundir.primitive(version, name) for name, version in step.inputs]
@@ -266,7 +266,7 @@ class Runner:
             self._checkpoint(a)
         self.recorder.flush()
         raise Interrupted(f"stopped by {self.stop.reason} after checkpointing "
-                          f"{', '.join(f'step {s} at rollout {a.run.rollouts}' for s, a in active.items()) or 'nothing'}")
+                          f"{', '.join(f'step {s} at rollout {a.loop.rollouts}' for s, a in active.items()) or 'nothing'}")
 
 
 def _done(outcome: Outcome) -> Future:

@@ -97,4 +97,4 @@ def evaluate(task, state: tuple[float, ...], params: tuple[float, ...], seed: Se
     error = cost_error(value)
     if error:
         return Outcome(None, error, wall, info)
-    return Outcome(float(value), None, wall, info)  # a cost of 0 is valid here; learning refuses it (StepRun.tell)
+    return Outcome(float(value), None, wall, info)  # a cost of 0 is valid here; learning refuses it (RolloutLoop.tell)

@@ -8,7 +8,7 @@ from f3l_cli.f3l.mix import combine_outputs, oplus
 from f3l_cli.f3l.operations import branch, merge, new_unit
 from f3l_cli.f3l.plan import Learned
 from f3l_cli.f3l.primitive import Primitive
-from f3l_cli.f3l.step import StepRun, TaskFrame
+from f3l_cli.f3l.step import RolloutLoop, TaskFrame
 from f3l_cli.f3l.yaml_source import load_text
 from f3l_cli.tasks.rollout import evaluate
 from f3l_cli.tasks.synthetic_robot import SyntheticRobot
@@ -115,7 +115,7 @@ steps:
 
 def _run_step(plan, step_id, inputs):
     step = plan.step(step_id)
-    run = StepRun(plan, step, inputs, TaskFrame(plan))
+    run = RolloutLoop(plan, step, inputs, TaskFrame(plan))
     task = SyntheticRobot()
     seen = []
     while not run.done:
@@ -153,7 +153,7 @@ def test_partial_and_mutual_learning():
 def test_failed_rollouts_train_nobody():
     plan = compile_source(load_text(MIX))
     step = plan.step("1")
-    run = StepRun(plan, step, {}, TaskFrame(plan))
+    run = RolloutLoop(plan, step, {}, TaskFrame(plan))
     batch = run.ask()
     from f3l_cli.tasks.rollout import Outcome
     before = run.units[0].state_dict()
