@@ -58,6 +58,29 @@ def task_seed(root: int, step_id: str, stream: int, *index: int) -> tuple[int, .
 
 
 @dataclass(frozen=True)
+class UnitVerdict:
+    """What one learning unit made of a rollout: kept as a sample, or refused and why."""
+
+    accepted: bool
+    reason: str | None
+    standardized: float | None  # č, where the standardization pool applied
+
+    def to_json(self) -> dict:
+        return {"accepted": self.accepted, "reason": self.reason, "standardized": self.standardized}
+
+
+@dataclass(frozen=True)
+class RolloutRecord:
+    """A told rollout: its cost, what became of it (accepted, rejected, failed), each unit's verdict."""
+
+    index: int
+    cost: float | None
+    error: str | None
+    status: str
+    units: dict[str, UnitVerdict]
+
+
+@dataclass(frozen=True)
 class Batch:
     """Rollouts asked for together: their indices, states and what each unit drew."""
 
@@ -189,35 +212,34 @@ class RolloutLoop:
                      test=True)
 
     # -- tell --------------------------------------------------------------------------------
-    def tell(self, batch: Batch, outcomes: list[Outcome]) -> list[dict]:
+    def tell(self, batch: Batch, outcomes: list[Outcome]) -> list[RolloutRecord]:
         """Train on a batch in index order; returns one record per rollout."""
         self._outstanding_rng = None
         records = []
         for j, (index, outcome) in enumerate(zip(batch.indices, outcomes)):
-            record = {"index": index, "cost": outcome.cost, "error": outcome.error, "units": {}}
+            error, verdicts = outcome.error, {}
             if outcome.cost == 0.0:
-                record["error"] = "task returned a cost of 0; CrKR learns only from costs > 0"
+                error = "task returned a cost of 0; CrKR learns only from costs > 0"
             if outcome.cost is None or outcome.cost == 0.0:
                 self.failed += 1
-                record["status"] = "failed"
+                status = "failed"
             else:
                 rejected = False
                 for u, learned, cols, res in zip(self.units, self.step.learn, self._state_cols, batch.residuals):
                     r = u.train(batch.states[j, cols], res[j], outcome.cost)
-                    record["units"][learned.primitive] = {"accepted": r.accepted, "reason": r.reason,
-                                                          "standardized": r.standardized}
+                    verdicts[learned.primitive] = UnitVerdict(r.accepted, r.reason, r.standardized)
                     rejected |= not r.accepted
                 self.rejected += rejected
-                record["status"] = "rejected" if rejected else "accepted"
-            records.append(record)
+                status = "rejected" if rejected else "accepted"
+            records.append(RolloutRecord(index, outcome.cost, error, status, verdicts))
             self.rollouts += 1
         return records
 
-    def check_failures(self, records: list[dict]) -> None:
+    def check_failures(self, records: list[RolloutRecord]) -> None:
         """Stop the step once more rollouts failed than ``maxFailedRollouts`` allows; called
         after a batch's records are kept, so the rollouts that tipped it are recorded too."""
         if self.failed > self.settings.maxFailedRollouts:
-            last = next((r["error"] for r in reversed(records) if r["error"]), "")
+            last = next((r.error for r in reversed(records) if r.error), "")
             raise TaskError(f"step {self.step.id}: {self.failed} rollouts failed (more than "
                             f"maxFailedRollouts={self.settings.maxFailedRollouts}); last: {last}")
 

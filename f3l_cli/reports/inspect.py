@@ -38,7 +38,7 @@ def describe(path: str | Path) -> dict:
             ck = None
             entry.update(status="DAMAGED", problem=str(exc))
         if ck is not None:
-            meta = ck[1]
+            meta = ck.meta
             entry.update(status="IN PROGRESS", checkpoint={"rollouts": meta["rollouts"], "failed": meta["failed"],
                                                            "rejected": meta["rejected"]})
         if step.id in completed:

@@ -74,7 +74,7 @@ def curves(plan: Plan, rd: RunDir) -> dict[str, list]:
             curve = curve_points(rd.step_summary(s.id).get("curve", []))
         else:
             ck = rd.load_checkpoint(s.id)
-            curve = curve_points(ck[1]["curve"]) if ck else []
+            curve = ck.curve if ck else []
         out[s.id] = [[int(c.rollouts), None if c.cost is None or (isinstance(c.cost, float) and math.isnan(c.cost))
                       else c.cost] for c in curve]
     return out

@@ -57,13 +57,13 @@ def _final_test_cost(rd: RunDir, learn: list[str], completed: set) -> dict | Non
     for sid in reversed(learn):
         try:
             if sid in completed:
-                curve = rd.step_summary(sid).get("curve") or []
+                curve = curve_points(rd.step_summary(sid).get("curve") or [])
             else:
                 ck = rd.load_checkpoint(sid)
-                curve = ck[1].get("curve", []) if ck else []
+                curve = ck.curve if ck else []
         except RunDirError:
             continue
-        points = [c for c in curve_points(curve) if c.cost is not None and c.cost == c.cost]
+        points = [c for c in curve if c.cost is not None and c.cost == c.cost]
         if points:
             return {"step": sid, "rollouts": points[-1].rollouts, "cost": points[-1].cost}
     return None

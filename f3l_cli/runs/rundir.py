@@ -33,8 +33,12 @@ import subprocess
 import sys
 from importlib import metadata
 from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
 
 from f3l_cli.errors import RunDirError, StoredFileError
+from f3l_cli.f3l.curve import CurvePoint, curve_points
 from f3l_cli.f3l.primitive import Primitive
 from f3l_cli.storage import check_header, read_npz, replacing, write_npz
 
@@ -89,6 +93,21 @@ def _checkout_revision(root: Path) -> dict:
     except (OSError, subprocess.SubprocessError):
         pass
     return git
+
+
+class Checkpoint(NamedTuple):
+    """A step's stored state: the units' arrays and the meta (JSON) its rollout loop restores from."""
+
+    arrays: dict[str, np.ndarray]
+    meta: dict
+
+    @property
+    def rollouts(self) -> int:
+        return int(self.meta["rollouts"])
+
+    @property
+    def curve(self) -> list[CurvePoint]:
+        return curve_points(self.meta.get("curve", []))
 
 
 class RunDir:
@@ -256,12 +275,12 @@ class RunDir:
         self.step_dir(step_id).mkdir(parents=True, exist_ok=True)
         write_npz(self.checkpoint_path(step_id), arrays, meta)
 
-    def load_checkpoint(self, step_id: str) -> tuple[dict, dict] | None:
+    def load_checkpoint(self, step_id: str) -> Checkpoint | None:
         path = self.checkpoint_path(step_id)
         if not path.exists():
             return None
         try:
-            return read_npz(path)
+            return Checkpoint(*read_npz(path))
         except StoredFileError as exc:
             raise RunDirError(f"{exc}; delete it and `f3l resume {self.path}` starts step {step_id} again, "
                               "replaying the rollouts the recording holds instead of re-running them") from None
@@ -277,7 +296,7 @@ class RunDir:
                 if sid in completed:
                     out[sid] = int(self.step_summary(sid)["rollouts"])
                 elif (ck := self.load_checkpoint(sid)) is not None:
-                    out[sid] = int(ck[1]["rollouts"])
+                    out[sid] = ck.rollouts
             except (RunDirError, KeyError, TypeError, ValueError):
                 continue
         return out

@@ -24,7 +24,7 @@ import numpy as np
 from f3l_cli.errors import Interrupted
 from f3l_cli.f3l.operations import branch, merge
 from f3l_cli.f3l.curve import curve_points
-from f3l_cli.f3l.step import Batch, RolloutLoop, TaskFrame
+from f3l_cli.f3l.step import Batch, RolloutLoop, RolloutRecord, TaskFrame
 from f3l_cli.f3l.plan import BranchStep, LearnStep, Manipulation, Plan
 from f3l_cli.runs.run_log import ROLLOUT, TEST, RunRecorder
 from f3l_cli.runs.progress import rollouts_left
@@ -206,22 +206,23 @@ class Runner:
     def _named(names, values) -> dict:
         return {n: float(v) for n, v in zip(names, values)}
 
-    def _record(self, loop: RolloutLoop, batch: Batch, records: list[dict], outcomes: list[Outcome]) -> None:
+    def _record(self, loop: RolloutLoop, batch: Batch, records: list[RolloutRecord], outcomes: list[Outcome]) -> None:
         absolute = self.frame.absolute(batch.offsets)
         names = [u.primitive for u in loop.step.learn]
         for j, (record, outcome) in enumerate(zip(records, outcomes)):
             self.recorder.write(ROLLOUT, {
-                "step": loop.step.id, "index": record["index"],
+                "step": loop.step.id, "index": record.index,
                 "state": self._named(self.plan.states, batch.states[j]),
                 "parameters": self._named(self.plan.parameters, absolute[j]),
                 "residuals": {n: [float(v) for v in r[j]] for n, r in zip(names, batch.residuals)},
-                "cost": record["cost"], "status": record["status"], "units": record["units"],
-                "error": record["error"], "wall_s": outcome.wall_s,
+                "cost": record.cost, "status": record.status,
+                "units": {name: verdict.to_json() for name, verdict in record.units.items()},
+                "error": record.error, "wall_s": outcome.wall_s,
                 **({"info": outcome.info} if outcome.info is not None else {}),
                 **({"traceback": outcome.traceback} if outcome.traceback else {})})
             if outcome.traceback and self.log is not None and self.tracebacks < MAX_LOGGED_TRACEBACKS:
                 self.tracebacks += 1
-                self.log.keep(f"step {loop.step.id} rollout {record['index']} failed: {outcome.error}\n"
+                self.log.keep(f"step {loop.step.id} rollout {record.index} failed: {outcome.error}\n"
                               f"{outcome.traceback.rstrip()}")
 
     # -- checkpoints, results, interruption ----------------------------------------------------
@@ -284,7 +285,7 @@ def keep_for_resume(rundir: RunDir):
     def limits(step_id):
         if step_id not in cut:
             ck = rundir.load_checkpoint(step_id)
-            cut[step_id] = (0, set()) if ck is None else (ck[1]["rollouts"], {c.rollouts for c in curve_points(ck[1]["curve"])})
+            cut[step_id] = (0, set()) if ck is None else (ck.rollouts, {c.rollouts for c in ck.curve})
         return cut[step_id]
 
     def keep(topic, _t, m):

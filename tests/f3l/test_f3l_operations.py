@@ -159,7 +159,7 @@ def test_failed_rollouts_train_nobody():
     before = run.units[0].state_dict()
     records = run.tell(batch, [Outcome(None, "task returned a non-finite cost (nan)", 0.0)])
     after = run.units[0].state_dict()
-    assert records[0]["status"] == "failed" and run.failed == 1
+    assert records[0].status == "failed" and run.failed == 1
     assert after[1]["n_samples"] == before[1]["n_samples"] == 0
     assert all(np.array_equal(before[0][k], after[0][k]) for k in before[0])
 

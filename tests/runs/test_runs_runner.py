@@ -177,7 +177,7 @@ def test_rollouts_recorded_after_the_last_checkpoint_are_replayed_not_run_again(
     beyond = {}
     for step, index in on_disk:
         ck = RunDir(tmp_path / "run").load_checkpoint(step)
-        beyond[step] = beyond.get(step, 0) + (index >= (ck[1]["rollouts"] if ck else 0))
+        beyond[step] = beyond.get(step, 0) + (index >= (ck.rollouts if ck else 0))
     rd, runner, executor = resume(plan, tmp_path / "run")
     assert fingerprints(plan, rd) == prints
     assert sorted(rollouts(rd)) == sorted(told)
