@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import logging
 import signal
-import sys
 import time
 from collections import deque
 from concurrent.futures import FIRST_COMPLETED, Future, wait
@@ -23,11 +22,10 @@ import numpy as np
 
 from f3l_cli.errors import Interrupted
 from f3l_cli.f3l.operations import branch, merge
-from f3l_cli.f3l.curve import curve_points
-from f3l_cli.f3l.step import Batch, RolloutLoop, RolloutRecord, TaskFrame
 from f3l_cli.f3l.plan import BranchStep, LearnStep, Manipulation, Plan
-from f3l_cli.runs.run_log import ROLLOUT, TEST, RunRecorder
+from f3l_cli.f3l.step import Batch, RolloutLoop, RolloutRecord, TaskFrame
 from f3l_cli.runs.progress import rollouts_left
+from f3l_cli.runs.run_log import ROLLOUT, TEST, RunRecorder
 from f3l_cli.runs.rundir import RunDir, utc_now
 from f3l_cli.tasks.rollout import Outcome
 

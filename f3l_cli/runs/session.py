@@ -12,15 +12,15 @@ from pathlib import Path
 
 from f3l_cli.errors import F3lError, Interrupted, RunDirError, TaskError
 from f3l_cli.execution.executor import make_executor
-from f3l_cli.runs.runner import Runner, StopSignals, fingerprints, keep_for_resume
 from f3l_cli.f3l.compiler import compile_file, compile_source
 from f3l_cli.f3l.plan import Plan
 from f3l_cli.f3l.yaml_source import key_path, load_text
-from f3l_cli.runs.run_log import RunRecorder, missing_rollouts, recorded
 from f3l_cli.runs.console import NAME as CONSOLE_LOG
 from f3l_cli.runs.console import ConsoleLog
 from f3l_cli.runs.progress import StepProgress
+from f3l_cli.runs.run_log import RunRecorder, missing_rollouts, recorded
 from f3l_cli.runs.rundir import RunDir, read_json, utc_now
+from f3l_cli.runs.runner import Runner, StopSignals, fingerprints, keep_for_resume
 from f3l_cli.tasks.registry import TaskRef
 
 

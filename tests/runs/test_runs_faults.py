@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from f3l_cli.errors import RunDirError
-from f3l_cli.storage import read_npz, write_npz
 from f3l_cli.runs.rundir import RunDir
+from f3l_cli.storage import read_npz, write_npz
 
 STRUCTURE = Path(__file__).parent / "structure_small.yaml"
 F3L = [sys.executable, "-m", "f3l_cli"]
