@@ -24,7 +24,8 @@ from f3l_cli.tasks.rollout import Outcome, Seed, evaluate
 EXECUTORS = ("local", "ray")
 
 
-def _done(outcome: Outcome) -> Future:
+def finished(outcome: Outcome) -> Future:
+    """A future that already holds its outcome: a rollout evaluated in this process, or replayed."""
     f: Future = Future()
     f.set_result(outcome)
     return f
@@ -43,7 +44,7 @@ class SerialExecutor:
         if timeout is not None:
             raise ValueError("rollouts in this process cannot be stopped; use a pool for time-outs")
         per_job: list[Seed | None] = list(seeds) if seeds is not None else [None] * len(jobs)
-        return [_done(evaluate(self.task, state, params, seed)) for (state, params), seed in zip(jobs, per_job)]
+        return [finished(evaluate(self.task, state, params, seed)) for (state, params), seed in zip(jobs, per_job)]
 
     def close(self) -> None:
         pass

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from f3l_cli.errors import Interrupted
+from f3l_cli.execution.executor import finished
 from f3l_cli.f3l.operations import branch, merge
 from f3l_cli.f3l.plan import BranchStep, LearnStep, Manipulation, Plan
 from f3l_cli.f3l.step import Batch, RolloutLoop, RolloutRecord, TaskFrame
@@ -181,14 +182,14 @@ class Runner:
             seen = self.replay_tests.get((step_id, rollouts))
             if seen is not None and len(seen["costs"]) == len(batch.jobs):
                 for j, cost in enumerate(seen["costs"]):
-                    futures[j] = _done(Outcome(cost, None if cost is not None else "replayed failure", 0.0))
+                    futures[j] = finished(Outcome(cost, None if cost is not None else "replayed failure", 0.0))
         else:
             absolute = self.frame.absolute(batch.offsets)
             for j, index in enumerate(batch.indices):
                 seen = self.replay_rollouts.get((step_id, index))
                 if seen is not None and seen["state"] == self._named(self.plan.states, batch.states[j]) \
                         and seen["parameters"] == self._named(self.plan.parameters, absolute[j]):
-                    futures[j] = _done(Outcome(seen["cost"], seen["error"], seen["wall_s"], seen.get("info"),
+                    futures[j] = finished(Outcome(seen["cost"], seen["error"], seen["wall_s"], seen.get("info"),
                                                seen.get("traceback")))
                     self.replayed += 1
         todo = [j for j, f in enumerate(futures) if f is None]
@@ -266,12 +267,6 @@ class Runner:
         self.recorder.flush()
         raise Interrupted(f"stopped by {self.stop.reason} after checkpointing "
                           f"{', '.join(f'step {s} at rollout {a.loop.rollouts}' for s, a in active.items()) or 'nothing'}")
-
-
-def _done(outcome: Outcome) -> Future:
-    f: Future = Future()
-    f.set_result(outcome)
-    return f
 
 
 def keep_for_resume(rundir: RunDir):

@@ -6,12 +6,13 @@ runner bit for bit. (The same through real `f3l` processes and signals: test_run
 import random
 import threading
 import time
-from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
 
 from f3l_cli.errors import Interrupted
+from f3l_cli.execution.executor import finished
 from f3l_cli.f3l.compiler import compile_file
 from f3l_cli.recording.mcap_io import read_messages
 from f3l_cli.runs.run_log import ROLLOUT, STEP, RunRecorder, recorded
@@ -40,12 +41,7 @@ class Immediate:
         return evaluate(self.task, *job, seed)
 
     def submit(self, jobs, seeds, timeout=None):
-        done = []
-        for job, seed in zip(jobs, seeds):
-            f = Future()
-            f.set_result(self._evaluate(job, seed))
-            done.append(f)
-        return done
+        return [finished(self._evaluate(job, seed)) for job, seed in zip(jobs, seeds)]
 
     def close(self):
         pass
