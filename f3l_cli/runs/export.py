@@ -7,7 +7,6 @@ import math
 from pathlib import Path
 
 from f3l_cli.errors import F3lError
-from f3l_cli.f3l.curve import curve_points
 from f3l_cli.f3l.plan import LearnStep, Plan
 from f3l_cli.f3l.policy import Policy
 from f3l_cli.runs.rundir import RunDir, utc_now
@@ -68,13 +67,7 @@ def curves(plan: Plan, rd: RunDir) -> dict[str, list]:
     """Per learning step: [rollouts, mean test cost] points (cost None where every test rollout
     failed), from results or checkpoints."""
     out = {}
-    completed = set(rd.completed_steps())
     for s in plan.learn_steps:
-        if s.id in completed:
-            curve = curve_points(rd.step_summary(s.id).get("curve", []))
-        else:
-            ck = rd.load_checkpoint(s.id)
-            curve = ck.curve if ck else []
         out[s.id] = [[int(c.rollouts), None if c.cost is None or (isinstance(c.cost, float) and math.isnan(c.cost))
-                      else c.cost] for c in curve]
+                      else c.cost] for c in rd.test_curve(s.id)]
     return out

@@ -13,7 +13,6 @@ import json
 from pathlib import Path
 
 from f3l_cli.errors import RunDirError
-from f3l_cli.f3l.curve import curve_points
 from f3l_cli.runs.rundir import RunDir, read_json
 
 
@@ -48,19 +47,15 @@ def summary(path: Path) -> dict:
     row.update(name=info.get("name", path.name), status=status, seed=info.get("seed"),
                started=info.get("started"), overrides=info.get("overrides", []),
                steps_completed=len(completed & set(steps)), steps=len(steps),
-               rollouts=sum(rd.rollout_counts(learn).values()), test_cost=_final_test_cost(rd, learn, completed),
+               rollouts=sum(rd.rollout_counts(learn).values()), test_cost=_final_test_cost(rd, learn),
                evaluation=_newest_evaluation(path))
     return row
 
 
-def _final_test_cost(rd: RunDir, learn: list[str], completed: set) -> dict | None:
+def _final_test_cost(rd: RunDir, learn: list[str]) -> dict | None:
     for sid in reversed(learn):
         try:
-            if sid in completed:
-                curve = curve_points(rd.step_summary(sid).get("curve") or [])
-            else:
-                ck = rd.load_checkpoint(sid)
-                curve = ck.curve if ck else []
+            curve = rd.test_curve(sid)
         except RunDirError:
             continue
         points = [c for c in curve if c.cost is not None and c.cost == c.cost]

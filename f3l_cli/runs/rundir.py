@@ -264,6 +264,14 @@ class RunDir:
     def step_summary(self, step_id: str) -> dict:
         return read_json(self.result_dir(step_id) / "step.json")
 
+    def test_curve(self, step_id: str) -> list[CurvePoint]:
+        """A learning step's curve so far: from its result once complete, else from its
+        checkpoint (none before the first)."""
+        if (self.result_dir(step_id) / "step.json").exists():
+            return curve_points(self.step_summary(step_id).get("curve") or [])
+        ck = self.load_checkpoint(step_id)
+        return ck.curve if ck else []
+
     def primitive(self, step_id: str, name: str) -> Primitive:
         try:
             return Primitive.load(self.result_dir(step_id) / f"{name}.npz")
