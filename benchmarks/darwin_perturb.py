@@ -3,9 +3,10 @@ episode length (docs/darwin_learning.md, experiments 1-3).
 
 For each state and each standard deviation σ (degrees), draws ``--samples`` Gaussian
 perturbations of one parameter group (a thesis primitive's parameters) around the defaults (or a
-policy's parameters at that state) and walks each perturbation once per episode length. Reports
-per (state, σ, episode): the fall rate, the median and spread of the cost, and how well the
-costs of the short episodes rank the same perturbations as the thesis' 100 s episode does.
+policy's parameters at that state; with ``--primitives A,B``, only those primitives' sum) and
+walks each perturbation once per episode length. Reports per (state, σ, episode): the fall
+rate, the median and spread of the cost, and how well the costs of the short episodes rank the
+same perturbations as the thesis' 100 s episode does.
 
     .venv/bin/python benchmarks/darwin_perturb.py --group frontalA --sigma 0.1 2 4 \\
         --state -0.16,0 --state 0,0 --episode 67+33 --episode 10+20 --samples 6 --workers 2
@@ -60,12 +61,27 @@ def parse_episode(text: str) -> tuple[float, float]:
     return float(fade), float(hold)
 
 
-def base_parameters(policy: Path | None, state: tuple[float, float]) -> dict[str, float]:
-    """The defaults, or what a policy file (`f3l export`) gives at the state."""
+def base_parameters(policy: Path | None, state: tuple[float, float],
+                    primitives: list[str] | None = None) -> dict[str, float]:
+    """The defaults, or what a policy file (`f3l export`) gives at the state; with `primitives`,
+    what only those of its primitives give (the mix of a structure's earlier steps, say)."""
     if policy is None:
         return {name: DEFAULTS[name] for name in GAIT_PARAMETERS}
+    from dataclasses import replace
+
     from f3l_cli.f3l.policy import Policy
-    return Policy.load(policy).parameters_at({"s_frontal": state[0], "s_lateral": state[1]})
+    p = Policy.load(policy)
+    if primitives is not None:
+        unknown = set(primitives) - {q.name for q in p.primitives}
+        if unknown:
+            raise SystemExit(f"{policy} has no primitive {', '.join(sorted(unknown))}")
+        p = replace(p, primitives=tuple(q for q in p.primitives if q.name in primitives))
+    return p.parameters_at({"s_frontal": state[0], "s_lateral": state[1]})
+
+
+def parse_primitives(text: str | None) -> list[str] | None:
+    """``--primitives A,B`` (needs --policy): None for all of the policy's primitives."""
+    return None if text is None else [name for name in text.split(",") if name]
 
 
 def main() -> None:
@@ -76,17 +92,20 @@ def main() -> None:
     ap.add_argument("--episode", action="append", default=None, help="FADE+HOLD seconds (repeatable)")
     ap.add_argument("--samples", type=int, default=6)
     ap.add_argument("--policy", type=Path, default=None, help="perturb around this policy instead of the defaults")
+    ap.add_argument("--primitives", default=None, help="A,B,...: only these of the policy's primitives")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
+    if args.primitives is not None and args.policy is None:
+        raise SystemExit("--primitives needs --policy")
     states = [tuple(float(v) for v in s.split(",")) for s in (args.state or ["-0.16,0", "0,0"])]
     episodes = [parse_episode(e) for e in (args.episode or ["67+33", "10+20"])]
     names = GROUPS[args.group]
     rng = np.random.default_rng(args.seed)
     cases, jobs = [], []
     for state in states:
-        base = base_parameters(args.policy, state)
+        base = base_parameters(args.policy, state, parse_primitives(args.primitives))
         for sigma in args.sigma:
             for k in range(args.samples):
                 delta = rng.normal(0.0, sigma, len(names))
@@ -112,6 +131,7 @@ def main() -> None:
     out.write_text(json.dumps({"group": args.group, "parameters": names, "sigma": args.sigma, "states": states,
                                "episodes": labels, "samples": args.samples, "seed": args.seed,
                                "policy": str(args.policy) if args.policy else None,
+                               "primitives": args.primitives,
                                "wall_s": wall, "workers": args.workers, "cases": cases}, indent=1))
     report(cases, labels, args.sigma, states, args.group)
     print(f"\n{len(jobs)} episodes in {wall:.0f} s with {args.workers} workers; {out}")

@@ -16,6 +16,13 @@ parameters by each factor (how much of a primitive's change a slope wants):
     .venv/bin/python benchmarks/darwin_scan.py --policy learning_structures/policies/darwin_slopes_quick.npz \\
         --state=-0.12,0.08 --episode 33.5+16.5 --scale O_hPitch,O_kPitch,O_aPitch=0,0.5,1
 
+``--primitives A,B,...`` walks only those of the policy's primitives (the mix a later step of its
+structure starts from, say; also in darwin_perturb.py):
+
+    .venv/bin/python benchmarks/darwin_scan.py --policy learning_structures/policies/darwin_slopes_quick.npz \
+        --primitives frontalA,frontalB,lateralA,lateralB --state=-0.16,0.08 --episode 33.5+16.5 \
+        --scale O_hPitch,O_kPitch,O_aPitch=0,1
+
 Writes runs/bench/darwin_scan.json (or --out).
 """
 
@@ -35,7 +42,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from benchmarks.darwin_perturb import base_parameters, parse_episode, walk  # noqa: E402
+from benchmarks.darwin_perturb import base_parameters, parse_episode, parse_primitives, walk  # noqa: E402
 from f3l_cli.sim.defaults import DEFAULTS  # noqa: E402
 
 
@@ -71,6 +78,7 @@ def main() -> None:
     ap.add_argument("--base", action="append", default=[], help="NAME=VALUE held for every combination")
     ap.add_argument("--policy", type=Path, default=None, help="the base at each state is this policy's")
     ap.add_argument("--scale", action="append", default=[], help="NAME,NAME=f1,f2,... (needs --policy)")
+    ap.add_argument("--primitives", default=None, help="A,B,...: only these of the policy's primitives")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", type=Path, default=ROOT / "runs" / "bench" / "darwin_scan.json")
     args = ap.parse_args()
@@ -81,8 +89,12 @@ def main() -> None:
     if scaled and args.policy is None:
         raise SystemExit("--scale needs --policy")
     fixed = {k: v[0] for k, v in parse_values(args.base).items()}
-    bases = {s: {**base_parameters(args.policy, s), **fixed} for s in states}
-    base = bases[states[0]] if args.policy is None else {"policy": str(args.policy), **fixed}
+    if args.primitives is not None and args.policy is None:
+        raise SystemExit("--primitives needs --policy")
+    primitives = parse_primitives(args.primitives)
+    bases = {s: {**base_parameters(args.policy, s, primitives), **fixed} for s in states}
+    base = (bases[states[0]] if args.policy is None
+            else {"policy": str(args.policy), "primitives": args.primitives, **fixed})
     if scaled:
         grid["scale"] = factors
     combos = [dict(zip(grid, values)) for values in itertools.product(*grid.values())] or [{}]
