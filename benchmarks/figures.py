@@ -4,7 +4,7 @@ land in docs/figures/.
     .venv/bin/python benchmarks/figures.py 5.13 [--report GRID.json]  # defaults' grid, ankle feedback off / on
     .venv/bin/python benchmarks/figures.py 5.14                   # flat walk with / without direction feedback
     .venv/bin/python benchmarks/figures.py 5.15                   # turning with the direction feedback
-    .venv/bin/python benchmarks/figures.py 5.16 --run RUN_DIR     # each step's learning curve
+    .venv/bin/python benchmarks/figures.py 5.16 --run RUN_DIR     # each step's learning curve (or --run POLICY.npz)
     .venv/bin/python benchmarks/figures.py 5.17 --report GRID.json   # grid before / after learning (f3l evaluate)
     .venv/bin/python benchmarks/figures.py 5.18 --policy POLICY   # pivot walks on a 0.08 rad slope, learned policy
 
@@ -162,8 +162,8 @@ def fig_5_15(args) -> None:
 def fig_5_16(args) -> None:
     """The run's learning curves as `f3l evaluate` draws them (steps on the same test ranges share
     a panel; a step that continues another starts where it ended)."""
-    from f3l_cli.runs.export import run_policy
-    policy, _, _ = run_policy(args.run)
+    from f3l_cli.runs.export import open_policy
+    policy = open_policy(args.run)  # a completed run directory, or the policy `f3l export` made of it
     after = {sid: s.get("after", []) for sid, s in policy.source["resolved"]["steps"].items()}
     curve_figure(OUT / "fig5_16.png", policy.source["curves"], policy.source["test_ranges"], after=after,
                  states=policy.states)
@@ -227,7 +227,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("figure", choices=["5.13", "5.14", "5.15", "5.16", "5.17", "5.18"])
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--run", type=Path, help="5.16: a completed run directory")
+    ap.add_argument("--run", type=Path, help="5.16: a completed run directory, or its exported policy")
     ap.add_argument("--report", type=Path, help="5.17: grid.json of `f3l evaluate` on the 9×9 grid; 5.13: its "
                     "defaults' cells stand for the ankle-on panel instead of rerunning them")
     ap.add_argument("--policy", type=Path, help="5.18: a policy file or run directory")
