@@ -79,9 +79,13 @@ def base_parameters(policy: Path | None, state: tuple[float, float],
     return p.parameters_at({"s_frontal": state[0], "s_lateral": state[1]})
 
 
-def parse_primitives(text: str | None) -> list[str] | None:
+def parse_primitives(text: str | None, policy: Path | None) -> list[str] | None:
     """``--primitives A,B`` (needs --policy): None for all of the policy's primitives."""
-    return None if text is None else [name for name in text.split(",") if name]
+    if text is None:
+        return None
+    if policy is None:
+        raise SystemExit("--primitives needs --policy")
+    return [name for name in text.split(",") if name]
 
 
 def main() -> None:
@@ -97,15 +101,14 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
-    if args.primitives is not None and args.policy is None:
-        raise SystemExit("--primitives needs --policy")
+    primitives = parse_primitives(args.primitives, args.policy)
     states = [tuple(float(v) for v in s.split(",")) for s in (args.state or ["-0.16,0", "0,0"])]
     episodes = [parse_episode(e) for e in (args.episode or ["67+33", "10+20"])]
     names = GROUPS[args.group]
     rng = np.random.default_rng(args.seed)
     cases, jobs = [], []
     for state in states:
-        base = base_parameters(args.policy, state, parse_primitives(args.primitives))
+        base = base_parameters(args.policy, state, primitives)
         for sigma in args.sigma:
             for k in range(args.samples):
                 delta = rng.normal(0.0, sigma, len(names))

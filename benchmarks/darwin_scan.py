@@ -89,9 +89,7 @@ def main() -> None:
     if scaled and args.policy is None:
         raise SystemExit("--scale needs --policy")
     fixed = {k: v[0] for k, v in parse_values(args.base).items()}
-    if args.primitives is not None and args.policy is None:
-        raise SystemExit("--primitives needs --policy")
-    primitives = parse_primitives(args.primitives)
+    primitives = parse_primitives(args.primitives, args.policy)
     bases = {s: {**base_parameters(args.policy, s, primitives), **fixed} for s in states}
     base = (bases[states[0]] if args.policy is None
             else {"policy": str(args.policy), "primitives": args.primitives, **fixed})
