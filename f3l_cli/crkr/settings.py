@@ -67,6 +67,11 @@ class UnitSettings(BaseModel):
     max_admissible_distance_to_use_standardize_pool: float = Field(
         math.inf, alias="maxAdmissibleDistanceToUseStandardizePool", gt=0,
         description="Standardize only if all m neighbours are within this Euclidean distance.")
+    hints_in_standardize_pool: bool = Field(
+        True, alias="hintsInStandardizePool", strict=True,
+        description="Whether hints join the standardization pool, as the thesis' samples do. Their "
+                    "small artificial costs then make every rollout near them look bad (a large č), so "
+                    "a step with hints refuses its rollouts there; false keeps hints out of the pool.")
     number_samples_before: int = Field(0, alias="numberSamplesBefore", ge=0,
                                        description="Samples learned in earlier sessions, counted by the aging term.")
     min_state_values: tuple[float, ...] | None = Field(
@@ -102,6 +107,17 @@ class UnitSettings(BaseModel):
         return self.standardize_pool_size > 0
 
     def camel(self) -> dict[str, Any]:
-        """The settings under the thesis' names, JSON-safe (infinities as the string "inf")."""
+        """The settings under the thesis' names, JSON-safe (infinities as the string "inf").
+
+        Settings added after the first run directories appear only when they differ from their
+        default, so that the runs resolved before them still resume (their resolved.json matches)."""
         out = self.model_dump(by_alias=True)
+        for name in ADDED_LATER:
+            field = type(self).model_fields[name]
+            if getattr(self, name) == field.default:
+                del out[field.alias]
         return {k: ("inf" if isinstance(v, float) and math.isinf(v) else v) for k, v in out.items()}
+
+
+#: fields that `camel` leaves out at their default (see there)
+ADDED_LATER = ("hints_in_standardize_pool",)

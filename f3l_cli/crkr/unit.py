@@ -508,7 +508,7 @@ class CrKRPlusPlus:
         closed = self._learn(s, res, c_mean, c)
         return TrainResult(True, None, c_mean, standardized, closed)
 
-    def _learn(self, s: np.ndarray, residual: np.ndarray, c_mean: float, c_abs: float) -> bool:
+    def _learn(self, s: np.ndarray, residual: np.ndarray, c_mean: float, c_abs: float, pool: bool = True) -> bool:
         rnd = self._round
         rnd.add(s, residual, self.settings.lambda_, c_mean, c_abs, self._floor)
         if rnd.f_mean.jittered + rnd.f_abs.jittered and not self._warned_jitter:
@@ -516,7 +516,8 @@ class CrKRPlusPlus:
             warnings.warn(f"near-singular round system: a Cholesky pivot was raised to {self._floor:.1e} "
                           "(repeated states with tiny costs); reported once per unit", RuntimeWarning, stacklevel=3)
         self.n_samples += 1
-        self.pool.push(s, c_abs)  # raw cost: the variance never sees standardized costs
+        if pool:
+            self.pool.push(s, c_abs)  # raw cost: the variance never sees standardized costs
         if self.splits and rnd.m == self.settings.rollouts_per_run:
             self.close_round()
             return True
@@ -524,7 +525,8 @@ class CrKRPlusPlus:
 
     def train_hints(self, states, parameters, costs) -> None:
         """Hints (``givenExamples``): absolute parameters with an artificial cost each, learned as
-        samples with γ_res = γ_hint - γ̄_acc(s). Hints are the user's word: never rejected."""
+        samples with γ_res = γ_hint - γ̄_acc(s). Hints are the user's word: never rejected; they
+        join the standardization pool unless ``hintsInStandardizePool`` is false."""
         Q = self._states(states, "hint states")
         P = np.asarray(parameters, dtype=float).reshape(Q.shape[0], -1)
         self._vector(P, Q.shape[0] * self.dims[1], "hint parameters")
@@ -532,7 +534,7 @@ class CrKRPlusPlus:
         if not (C > 0).all():
             raise InputError(f"hint costs must be positive, got {C.tolist()}")
         for s, p, c in zip(Q, P, C):
-            self._learn(s, p - self._accumulated(s[None])[0], c, c)
+            self._learn(s, p - self._accumulated(s[None])[0], c, c, pool=self.settings.hints_in_standardize_pool)
 
     def close_round(self) -> None:
         """Fold the current round into the accumulated mean (a split), e.g. when a step ends."""

@@ -594,6 +594,8 @@ def _type_problem(key: str, value: Any) -> str | None:
     if field is None:
         return None
     ann = field.annotation
+    if ann is bool:
+        return None if isinstance(value, bool) else f"must be true or false, got {value!r}"
     if isinstance(value, bool) or isinstance(value, str):
         wanted = {int: "an integer", float: "a number"}.get(ann)
         return (f"must be {wanted}" + (_boolean_note(value) or f", got {value!r}")) if wanted else None

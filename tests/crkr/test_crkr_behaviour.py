@@ -70,6 +70,35 @@ def test_hints_pull_the_policy_toward_them():
     assert 0 < weak.mean([[0.0]])[0, 0] < 0.1
 
 
+def test_hints_out_of_the_standardization_pool():
+    """Hints at tiny costs in the pool make an honest rollout near them look bad: refused, unless
+    hintsInStandardizePool is false; then the pool holds rollouts only and the hints still pull."""
+    common = dict(kernelStdDev=0.3, maximumCostStandardized=10.0, standardizePoolSize=3,
+                  numberTryoutsConsideredWhenStandardizing=3)
+    hints = ([[0.0], [0.1], [0.2]], [[2.0], [2.0], [2.0]], [1e-3, 2e-3, 3e-3])
+    inside = CrKRPlusPlus(UnitSettings(**common), seed=0)
+    inside.train_hints(*hints)
+    assert inside.pool.count == 3 and inside.n_samples == 3
+    r = inside.train([0.1], [0.0], 0.5)  # z = (0.5 - 0.002) / 0.001: č = e^498 > 10
+    assert (r.accepted, r.reason) == (False, "maximumCostStandardized")
+    outside = CrKRPlusPlus(UnitSettings(**common, hintsInStandardizePool=False), seed=0)
+    outside.train_hints(*hints)
+    assert outside.pool.count == 0 and outside.n_samples == 3
+    np.testing.assert_allclose(outside.mean([[0.1]]), inside.mean([[0.1]]))
+    r = outside.train([0.1], [0.0], 0.5)
+    assert (r.accepted, r.standardized) == (True, False) and outside.pool.count == 1
+    with pytest.raises(SettingsError, match="hintsInStandardizePool"):
+        UnitSettings(hintsInStandardizePool="no")
+
+
+def test_settings_added_later_are_left_out_of_camel_at_their_default():
+    """Runs resolved before hintsInStandardizePool existed must still resume: their settings
+    dicts lack the key, and so must today's at the default."""
+    assert "hintsInStandardizePool" not in UnitSettings().camel()
+    st = UnitSettings(hintsInStandardizePool=False)
+    assert st.camel()["hintsInStandardizePool"] is False and UnitSettings(**st.camel()) == st
+
+
 def test_zero_variance_multiplier_gives_a_deterministic_unit():
     st = UnitSettings(varianceMultiplier=0.0, kernelStdDev=0.5)
     a, b = CrKRPlusPlus(st, seed=1), CrKRPlusPlus(st, seed=2)

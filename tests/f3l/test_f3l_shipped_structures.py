@@ -1,11 +1,13 @@
 """Every shipped structure compiles, and the robot-shaped ones have the thesis' shape."""
 
+import json
 from pathlib import Path
 
 import pytest
 
 from f3l_cli.f3l import graph
-from f3l_cli.f3l.compiler import compile_file
+from f3l_cli.f3l.compiler import compile_file, compile_source
+from f3l_cli.f3l.yaml_source import load_text
 
 SHIPPED = sorted((Path(__file__).parents[2] / "learning_structures").glob("*.yaml"))
 
@@ -38,3 +40,18 @@ def test_the_shipped_policy_was_learned_by_the_shipped_quick_structure():
     assert policy.performer == "darwin_slopes" and policy.states == ("s_frontal", "s_lateral")
     assert policy.source["structure"] == (root / "learning_structures" / "darwin_slopes_quick.yaml").read_text()
     assert len(policy.source["fingerprints"]) == 8 and policy.source["overrides"] == []
+
+
+@pytest.mark.parametrize("policy_path, structure_path", [
+    ("learning_structures/policies/darwin_slopes_quick.npz", "learning_structures/darwin_slopes_quick.yaml"),
+    ("benchmarks/darwin_pilots/quick_cellwise.npz", "benchmarks/darwin_pilots/quick_cellwise.yaml"),
+])
+def test_a_committed_policy_s_structure_still_resolves_as_its_run_did(policy_path, structure_path):
+    """`f3l resume` compares the resolved structure with the run's resolved.json: a change to the
+    compiler or the settings that alters it (a new setting's default written out, say) would keep
+    such runs from resuming. The policies carry their run's resolved structure."""
+    from f3l_cli.f3l.policy import Policy
+    root = Path(__file__).parents[2]
+    policy = Policy.load(root / policy_path)
+    plan = compile_source(load_text((root / structure_path).read_text(), structure_path), [])
+    assert json.loads(json.dumps(plan.resolved(), default=str)) == policy.source["resolved"]

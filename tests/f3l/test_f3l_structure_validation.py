@@ -81,6 +81,14 @@ def test_wrong_types_and_negative_settings():
             "set by the framework")
 
 
+def test_hints_in_standardize_pool_is_a_boolean_and_reaches_the_unit():
+    plan = compile_text(GOOD.replace("varianceMultiplier: 2}", "varianceMultiplier: 2, hintsInStandardizePool: false}"))
+    assert plan.step("3").learn[0].settings.hints_in_standardize_pool is False
+    assert plan.step("1").learn[0].settings.hints_in_standardize_pool is True
+    refused(GOOD.replace("varianceMultiplier: 2}", "varianceMultiplier: 2, hintsInStandardizePool: 0}"),
+            "steps.3.settings.hintsInStandardizePool", "must be true or false, got 0")
+
+
 def test_ranges_outside_the_task_space():
     refused(GOOD.replace("[-0.1, 0.1]", "[-0.1, 0.5]"), "steps.1.ranges.s_frontal", "outside the task's range")
     refused(GOOD.replace("s_lateral: 0}", "s_lateral: 3}"), "steps.1.ranges.s_lateral")
