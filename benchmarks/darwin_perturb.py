@@ -45,15 +45,20 @@ GROUPS = {  # the thesis' primitives (section 5.3.5)
 
 
 def walk(job: tuple) -> dict:
-    """One episode in a worker: job = (fade_s, hold_s, state, absolute parameters by name)."""
+    """One episode in a worker: job = (fade_s, hold_s, state, absolute parameters by name). Names
+    beyond the task's 12 gait parameters (controller constants such as A_compass) set the
+    episode's controller too: a scan of a constant the learning does not touch."""
+    from dataclasses import replace
+
+    from f3l_cli.sim import episode
     from f3l_cli.tasks.darwin_slopes import DarwinSlopes
     fade, hold, state, params = job
-    task = DarwinSlopes(fade_s=fade, hold_s=hold, normalized_cost=True)
-    vector = [params[name] for name in task.parameters]
-    out = task.summary(state, vector)
-    return {"normalized": out["cost"], "thesis": out["thesis_cost"], "fell": out["fell"],
-            "fall_time": out["fall_time"], "distance": out["distance_forward"],
-            "heading_error": out["final_heading_error_deg"]}
+    task = DarwinSlopes(fade_s=fade, hold_s=hold)
+    config = task.config(state, [params[name] for name in task.parameters])
+    result = episode.walk(replace(config, params={**params, **config.params}))
+    return {"normalized": result.scored(normalized=True), "thesis": result.cost, "fell": result.fell,
+            "fall_time": result.fall_time, "distance": result.distance_forward,
+            "heading_error": result.final_heading_error_deg}
 
 
 def parse_episode(text: str) -> tuple[float, float]:

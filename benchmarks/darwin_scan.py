@@ -3,8 +3,10 @@ parameters matter? (docs/darwin_learning.md, experiment 4.)
 
 Every combination of the ``--grid NAME=v1,v2,...`` values (absolute targets; the other
 parameters at their defaults, or at ``--base NAME=VALUE``) is walked at every ``--state`` for
-every ``--episode`` length. Prints one row per combination: per state and episode the
-normalized cost, F and the fall time when it fell, and the final heading.
+every ``--episode`` length. NAME is any controller parameter (sim/defaults.py): one of the 12
+that the learning adapts, or a constant it does not touch (A_compass, eta_beta_direction, ...).
+Prints one row per combination: per state and episode the normalized cost, F and the fall time
+when it fell, and the final heading.
 
     .venv/bin/python benchmarks/darwin_scan.py --state=-0.12,0 --episode 10+20 \\
         --grid O_hPitch=-25,-35 --grid O_aPitch=20,30
