@@ -115,7 +115,7 @@ class UnitSettings(BaseModel):
         for name in ADDED_LATER:
             field = type(self).model_fields[name]
             if getattr(self, name) == field.default:
-                del out[field.alias]
+                del out[str(field.alias)]
         return {k: ("inf" if isinstance(v, float) and math.isinf(v) else v) for k, v in out.items()}
 
 

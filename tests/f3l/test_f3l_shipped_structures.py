@@ -45,13 +45,17 @@ def test_the_shipped_policy_was_learned_by_the_shipped_quick_structure():
 @pytest.mark.parametrize("policy_path, structure_path", [
     ("learning_structures/policies/darwin_slopes_quick.npz", "learning_structures/darwin_slopes_quick.yaml"),
     ("benchmarks/darwin_pilots/quick_cellwise.npz", "benchmarks/darwin_pilots/quick_cellwise.yaml"),
+    ("benchmarks/darwin_pilots/quick_defaults.npz", "benchmarks/darwin_pilots/quick_defaults.yaml"),
 ])
 def test_a_committed_policy_s_structure_still_resolves_as_its_run_did(policy_path, structure_path):
-    """`f3l resume` compares the resolved structure with the run's resolved.json: a change to the
-    compiler or the settings that alters it (a new setting's default written out, say) would keep
-    such runs from resuming. The policies carry their run's resolved structure."""
+    """A committed policy carries its structure's text and its run's resolved structure. `f3l resume`
+    compares the resolved structure with the run's resolved.json: a change to the compiler or the
+    settings that alters it (a new setting's default written out, say) would keep such runs from
+    resuming."""
     from f3l_cli.f3l.policy import Policy
     root = Path(__file__).parents[2]
     policy = Policy.load(root / policy_path)
-    plan = compile_source(load_text((root / structure_path).read_text(), structure_path), [])
+    text = (root / structure_path).read_text()
+    assert policy.source["structure"] == text  # the docs say so: the policy came from this file
+    plan = compile_source(load_text(text, structure_path), [])
     assert json.loads(json.dumps(plan.resolved(), default=str)) == policy.source["resolved"]
