@@ -84,6 +84,17 @@ def base_parameters(policy: Path | None, state: tuple[float, float],
     return p.parameters_at({"s_frontal": state[0], "s_lateral": state[1]})
 
 
+def parse_values(items: list[str]) -> dict[str, list[float]]:
+    """``NAME=v1,v2,...`` items (gait parameters or controller constants) as lists of floats."""
+    out = {}
+    for item in items:
+        name, _, values = item.partition("=")
+        if name not in DEFAULTS:
+            raise SystemExit(f"unknown parameter {name!r}")
+        out[name] = [float(v) for v in values.split(",")]
+    return out
+
+
 def parse_primitives(text: str | None, policy: Path | None) -> list[str] | None:
     """``--primitives A,B`` (needs --policy): None for all of the policy's primitives."""
     if text is None:
@@ -102,18 +113,20 @@ def main() -> None:
     ap.add_argument("--samples", type=int, default=6)
     ap.add_argument("--policy", type=Path, default=None, help="perturb around this policy instead of the defaults")
     ap.add_argument("--primitives", default=None, help="A,B,...: only these of the policy's primitives")
+    ap.add_argument("--base", action="append", default=[], help="NAME=VALUE held in place of the base's value")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
     primitives = parse_primitives(args.primitives, args.policy)
+    fixed = {k: v[0] for k, v in parse_values(args.base).items()}
     states = [tuple(float(v) for v in s.split(",")) for s in (args.state or ["-0.16,0", "0,0"])]
     episodes = [parse_episode(e) for e in (args.episode or ["67+33", "10+20"])]
     names = GROUPS[args.group]
     rng = np.random.default_rng(args.seed)
     cases, jobs = [], []
     for state in states:
-        base = base_parameters(args.policy, state, primitives)
+        base = {**base_parameters(args.policy, state, primitives), **fixed}
         for sigma in args.sigma:
             for k in range(args.samples):
                 delta = rng.normal(0.0, sigma, len(names))
@@ -139,7 +152,7 @@ def main() -> None:
     out.write_text(json.dumps({"group": args.group, "parameters": names, "sigma": args.sigma, "states": states,
                                "episodes": labels, "samples": args.samples, "seed": args.seed,
                                "policy": str(args.policy) if args.policy else None,
-                               "primitives": args.primitives,
+                               "primitives": args.primitives, "base": fixed,
                                "wall_s": wall, "workers": args.workers, "cases": cases}, indent=1))
     report(cases, labels, args.sigma, states, args.group)
     print(f"\n{len(jobs)} episodes in {wall:.0f} s with {args.workers} workers; {out}")

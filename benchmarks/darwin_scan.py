@@ -44,18 +44,8 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from benchmarks.darwin_perturb import base_parameters, parse_episode, parse_primitives, walk  # noqa: E402
+from benchmarks.darwin_perturb import base_parameters, parse_episode, parse_primitives, parse_values, walk  # noqa: E402
 from f3l_cli.sim.defaults import DEFAULTS  # noqa: E402
-
-
-def parse_values(items: list[str]) -> dict[str, list[float]]:
-    out = {}
-    for item in items:
-        name, _, values = item.partition("=")
-        if name not in DEFAULTS:
-            raise SystemExit(f"unknown parameter {name!r}")
-        out[name] = [float(v) for v in values.split(",")]
-    return out
 
 
 def parse_scale(items: list[str]) -> tuple[list[str], list[float]]:
