@@ -3,10 +3,11 @@ episode length (docs/darwin_learning.md, experiments 1-3).
 
 For each state and each standard deviation σ (degrees), draws ``--samples`` Gaussian
 perturbations of one parameter group (a thesis primitive's parameters) around the defaults (or a
-policy's parameters at that state; with ``--primitives A,B``, only those primitives' sum) and
-walks each perturbation once per episode length. Reports per (state, σ, episode): the fall
-rate, the median and spread of the cost, and how well the costs of the short episodes rank the
-same perturbations as the thesis' 100 s episode does.
+policy's parameters at that state; with ``--primitives A,B``, only those primitives' sum; with
+``--base NAME=VALUE``, that value in place of the base's) and walks each perturbation once per
+episode length. Reports per (state, σ, episode): the fall rate, the median and spread of the
+cost, and how well the costs of the short episodes rank the same perturbations as the thesis'
+100 s episode does.
 
     .venv/bin/python benchmarks/darwin_perturb.py --group frontalA --sigma 0.1 2 4 \\
         --state -0.16,0 --state 0,0 --episode 67+33 --episode 10+20 --samples 6 --workers 2

@@ -1,0 +1,87 @@
+"""benchmarks/cell_hints.py: the winner at each cell and hints that make the whole mix that gait."""
+
+import json
+import subprocess
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+from f3l_cli.f3l.policy import Policy
+from f3l_cli.f3l.yaml_source import load_text
+
+ROOT = Path(__file__).parents[2]
+POLICY = ROOT / "learning_structures" / "policies" / "darwin_slopes_quick.npz"
+FIXED = ["frontalA", "frontalB", "lateralA", "lateralB"]
+UNITS = ["omniA", "omniB", "omniC", "omniD"]
+
+
+def record(path, policy, walks, primitives=None, base=None):
+    """A darwin_perturb.py JSON: ``walks`` maps a cell to its nudged walks as (fell, cost) pairs."""
+    cases = [{"state": list(cell), "episodes": {"33.5+16.5": {"fell": fell, "normalized": cost}}}
+             for cell, pairs in walks.items() for fell, cost in pairs]
+    path.write_text(json.dumps({"policy": policy, "primitives": primitives, "base": base or {},
+                                "episodes": ["33.5+16.5"], "cases": cases}))
+    return path
+
+
+def cell_hints(tmp_path, *candidates, otherwise="learned"):
+    out = tmp_path / "hints.yaml"
+    proc = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "cell_hints.py"), "--policy", str(POLICY),
+         "--fixed", ",".join(FIXED), "--units", ",".join(UNITS), *[f"--candidate={c}" for c in candidates],
+         "--otherwise", otherwise, "--grid=-0.16:0.16:3", "--cost", "1e-05", "--out", str(out)],
+        capture_output=True, text=True)
+    return proc, (load_text(out.read_text()).data if out.exists() else None)  # as a structure reads it
+
+
+def mix_at(hints, policy, cell):
+    """The structure's whole mix at a cell: the fixed primitives' offsets plus every unit's hint."""
+    base = [p for p in policy.primitives if p.name in FIXED]
+    mix = replace(policy, primitives=tuple(base)).offsets(np.array([cell]))[0]
+    for unit in UNITS:
+        (hint,) = [h for h in hints[unit] if (h["state"]["s_frontal"], h["state"]["s_lateral"]) == cell]
+        assert hint["cost"] == 1e-05
+        for name, value in hint["parameters"].items():
+            mix[policy.parameters.index(name)] += value
+    return mix
+
+
+def test_fewest_falls_wins_then_the_lower_median_and_the_mix_is_the_winner(tmp_path):
+    policy = Policy.load(POLICY)
+    steep, flat, tie = (-0.16, 0.0), (0.0, 0.0), (-0.16, 0.16)
+    learned = record(tmp_path / "learned.json", str(POLICY), {
+        steep: [(True, 0.3), (True, 0.4), (False, 0.1)], tie: [(False, 0.2), (False, 0.3)]})
+    defaults = record(tmp_path / "defaults.json", None, {
+        steep: [(False, 0.9), (True, 2.0), (False, 0.8)], tie: [(False, 0.25), (False, 0.26)]})
+    lean = record(tmp_path / "lean.json", str(POLICY), {steep: [(True, 0.1)] * 3}, primitives=",".join(FIXED))
+    proc, hints = cell_hints(tmp_path, f"learned={learned}", f"defaults={defaults}", f"lean={lean}")
+    assert proc.returncode == 0, proc.stderr
+    assert "defaults 1 (learned 2)" in proc.stdout  # fewer falls beat a lower cost
+    assert "learned 0 (defaults 0)" in proc.stdout  # a tie on falls: the lower median cost
+    assert all(len(hints[u]) == 9 for u in UNITS)  # every cell of the 3x3 grid
+    np.testing.assert_allclose(mix_at(hints, policy, steep), 0.0, atol=0.006)  # the defaults
+    for cell in (tie, flat):  # the winner, and the unmeasured cell takes --otherwise
+        np.testing.assert_allclose(mix_at(hints, policy, cell), policy.offsets(np.array([cell]))[0], atol=0.006)
+
+
+def test_a_gait_with_fixed_values_is_those_values_over_its_base(tmp_path):
+    policy = Policy.load(POLICY)
+    cell = (-0.16, 0.0)
+    scan = record(tmp_path / "scan.json", None, {cell: [(False, 0.1)]}, base={"O_hPitch": -55.0, "A_flexHip": 15.0})
+    proc, hints = cell_hints(tmp_path, f"scan={scan}", otherwise="scan")
+    assert proc.returncode == 0, proc.stderr
+    want = np.zeros(len(policy.parameters))
+    for name, value in {"O_hPitch": -55.0, "A_flexHip": 15.0}.items():
+        j = policy.parameters.index(name)
+        want[j] = value - policy.defaults[j]
+    np.testing.assert_allclose(mix_at(hints, policy, cell), want, atol=0.006)
+
+
+def test_bad_candidates_are_refused_with_what_to_fix(tmp_path):
+    walks = {(0.0, 0.0): [(False, 0.1)]}
+    constant = record(tmp_path / "c.json", None, walks, base={"A_compass": 15.0})
+    proc, _ = cell_hints(tmp_path, f"c={constant}", otherwise="c")
+    assert proc.returncode != 0 and "A_compass: not a parameter the omni units can hint" in proc.stderr
+    proc, _ = cell_hints(tmp_path, f"c={record(tmp_path / 'd.json', None, walks)}", otherwise="nope")
+    assert proc.returncode != 0 and "--otherwise nope is not a candidate (c)" in proc.stderr
