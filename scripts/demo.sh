@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job of `make demo`: the DARwIn-OP with its default gait against the policy the quick
-# structure learned (learning_structures/policies/darwin_slopes_quick.npz), on a steep uphill
+# structure learned (learning_structures/policies/darwin_slopes_quick.npz), on the steepest uphill
 # and a steep lateral slope; then the robot-shaped F3L structure learned and evaluated on the
 # synthetic task, and a short chapter-3 run.
 set -euo pipefail
@@ -17,7 +17,7 @@ walk() {  # name, slope options: both walks of one slope, plot side by side, JSO
   $f3l walk --policy "$policy" --compare "$@" --plot "$out/$name.png" --json "$out/$name.json" \
     --record "$out/$name.mcap" > /dev/null 2> "$out/$name.log"
 }
-walk uphill --s-frontal -0.14 &
+walk uphill --s-frontal -0.16 &
 walk lateral --s-lateral 0.16 &
 wait
 for name in uphill lateral; do

@@ -7,6 +7,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+
 from f3l_cli.f3l.policy import Policy
 from f3l_cli.f3l.yaml_source import load_text
 
