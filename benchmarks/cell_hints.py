@@ -81,8 +81,14 @@ def main() -> None:
     args = ap.parse_args()
     policy = Policy.load(args.policy)
     by_name = {p.name: p for p in policy.primitives}
+    unknown = [n for n in args.fixed.split(",") + args.units.split(",") if n not in by_name]
+    if unknown:
+        sys.exit(f"{args.policy} has no primitive {', '.join(unknown)} (it has {', '.join(by_name)})")
     fixed = [by_name[n] for n in args.fixed.split(",")]
     units = [by_name[n] for n in args.units.split(",")]
+    hinted = [p for u in units for p in u.parameters]
+    if len(hinted) != len(set(hinted)):
+        sys.exit("--units must map disjoint parameters: each parameter's hint is the whole change there")
     gaits, measured = {}, {}
     for item in args.candidate:
         name, _, path = item.partition("=")

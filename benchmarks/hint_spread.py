@@ -6,8 +6,9 @@ several kernel widths and hint costs (docs/darwin_learning.md, section 9).
         --step 5.1 --primitive omniA --kernel 0.02 0.06 --cost 0.0005 0.002
 
 Prints, per (kernel, cost), the largest error over the hinted cells of each parameter as a share
-of that parameter's largest hinted value; with ``--policy POLICY`` (`f3l export`), the same for
-the primitive as the run learned it (hints and rollouts).
+of that parameter's largest hinted value, and the largest error of all in degrees; with
+``--policy POLICY`` (`f3l export`), the same for the primitive as the run learned it (hints and
+rollouts).
 """
 
 from __future__ import annotations
@@ -43,14 +44,15 @@ def main() -> None:
     scale[scale == 0] = 1.0
     print(f"{len(hints)} hints of {args.primitive} in step {args.step}; largest error at a hinted cell, "
           f"as a share of the parameter's largest hinted value (lambda {args.lam:g})")
-    print("| kernelStdDev | hint cost | " + " | ".join(spec["parameters"]) + " |")
-    print("|---|---|" + "---|" * len(spec["parameters"]))
+    print("| kernelStdDev | hint cost | " + " | ".join(spec["parameters"]) + " | largest error (deg) |")
+    print("|---|---|" + "---|" * (len(spec["parameters"]) + 1))
     d2 = ((S[:, None, :] - S[None, :, :]) ** 2).sum(-1)
     for sd, c in itertools.product(args.kernel, args.cost):
         K = np.exp(-d2 / (2 * sd * sd))
         mean = K @ np.linalg.solve(K + args.lam * c * np.eye(len(S)), Y)
-        share = np.abs(mean - Y).max(axis=0) / scale
-        print(f"| {sd:g} | {c:g} | " + " | ".join(f"{v:.2f}" for v in share) + " |")
+        err = np.abs(mean - Y)
+        print(f"| {sd:g} | {c:g} | " + " | ".join(f"{v:.2f}" for v in err.max(axis=0) / scale)
+              + f" | {err.max():.2f} |")
     if args.policy is not None:
         sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
         from f3l_cli.f3l.policy import Policy
@@ -61,8 +63,9 @@ def main() -> None:
         full = np.zeros((len(S), len(policy.states)))
         for j, name in enumerate(spec["states"]):
             full[:, policy.states.index(name)] = S[:, j]
-        share = np.abs(learned(full, policy.states) - Y).max(axis=0) / scale
-        print(f"| learned ({args.policy}) | | " + " | ".join(f"{v:.2f}" for v in share) + " |")
+        err = np.abs(learned(full, policy.states) - Y)
+        print(f"| learned ({args.policy}) | | " + " | ".join(f"{v:.2f}" for v in err.max(axis=0) / scale)
+              + f" | {err.max():.2f} |")
 
 
 if __name__ == "__main__":

@@ -26,11 +26,11 @@ def record(path, policy, walks, primitives=None, base=None):
     return path
 
 
-def cell_hints(tmp_path, *candidates, otherwise="learned"):
+def cell_hints(tmp_path, *candidates, otherwise="learned", units=",".join(UNITS)):
     out = tmp_path / "hints.yaml"
     proc = subprocess.run(
         [sys.executable, str(ROOT / "benchmarks" / "cell_hints.py"), "--policy", str(POLICY),
-         "--fixed", ",".join(FIXED), "--units", ",".join(UNITS), *[f"--candidate={c}" for c in candidates],
+         "--fixed", ",".join(FIXED), "--units", units, *[f"--candidate={c}" for c in candidates],
          "--otherwise", otherwise, "--grid=-0.16:0.16:3", "--cost", "1e-05", "--out", str(out)],
         capture_output=True, text=True)
     return proc, (load_text(out.read_text()).data if out.exists() else None)  # as a structure reads it
@@ -86,3 +86,11 @@ def test_bad_candidates_are_refused_with_what_to_fix(tmp_path):
     assert proc.returncode != 0 and "A_compass: not a parameter the omni units can hint" in proc.stderr
     proc, _ = cell_hints(tmp_path, f"c={record(tmp_path / 'd.json', None, walks)}", otherwise="nope")
     assert proc.returncode != 0 and "--otherwise nope is not a candidate (c)" in proc.stderr
+
+
+def test_unknown_or_overlapping_units_are_refused(tmp_path):
+    c = record(tmp_path / "c.json", None, {(0.0, 0.0): [(False, 0.1)]})
+    proc, hints = cell_hints(tmp_path, f"c={c}", otherwise="c", units="omniA,omniZ")
+    assert proc.returncode != 0 and "has no primitive omniZ" in proc.stderr and hints is None
+    proc, hints = cell_hints(tmp_path, f"c={c}", otherwise="c", units="omniA,omniA")
+    assert proc.returncode != 0 and "--units must map disjoint parameters" in proc.stderr and hints is None
