@@ -22,6 +22,13 @@ import numpy as np
 import yaml
 
 
+def errors(diff: np.ndarray, scale: np.ndarray) -> str:
+    """A table row's cells: each parameter's largest error as a share of its scale, then the
+    largest error of all in degrees."""
+    err = np.abs(diff)
+    return " | ".join(f"{v:.2f}" for v in err.max(axis=0) / scale) + f" | {err.max():.2f} |"
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("structure", type=Path)
@@ -50,9 +57,7 @@ def main() -> None:
     for sd, c in itertools.product(args.kernel, args.cost):
         K = np.exp(-d2 / (2 * sd * sd))
         mean = K @ np.linalg.solve(K + args.lam * c * np.eye(len(S)), Y)
-        err = np.abs(mean - Y)
-        print(f"| {sd:g} | {c:g} | " + " | ".join(f"{v:.2f}" for v in err.max(axis=0) / scale)
-              + f" | {err.max():.2f} |")
+        print(f"| {sd:g} | {c:g} | " + errors(mean - Y, scale))
     if args.policy is not None:
         sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
         from f3l_cli.f3l.policy import Policy
@@ -63,9 +68,7 @@ def main() -> None:
         full = np.zeros((len(S), len(policy.states)))
         for j, name in enumerate(spec["states"]):
             full[:, policy.states.index(name)] = S[:, j]
-        err = np.abs(learned(full, policy.states) - Y)
-        print(f"| learned ({args.policy}) | | " + " | ".join(f"{v:.2f}" for v in err.max(axis=0) / scale)
-              + f" | {err.max():.2f} |")
+        print(f"| learned ({args.policy}) | | " + errors(learned(full, policy.states) - Y, scale))
 
 
 if __name__ == "__main__":
