@@ -105,16 +105,19 @@ steps:
     # [10] 100 samples in 5.1 and 6.1, 60 in 5.2 and 6.2 (were 240 and 160): the hints carry the
     # omni steps' change, their curves moved within their noise [6, 8, 9], and the run must fit
     # two hours.
-    settings: {varianceMultiplier: 6, kernelStdDev: 0.06, samplesToStop: 100, testStates: 3}
-    # [11] Every cell of the 9x9 grid is set on its own to one gait: on the three uphill rows the
-    # gait that fell least (then cost least, median) in four nudged training episodes at the cell,
-    # of the mix an earlier run of this structure learned (section 8's policy), the defaults, the
-    # mix of steps 1-4 (the lean) and, at (-0.16, 0), eleven lean gaits of a scan; elsewhere the
-    # earlier run's mix, which fell nowhere there. Each omni unit's hint (omniA and omniB here,
-    # omniC and omniD in 6.1) is the cell's gait minus what steps 1-4 give there (the values:
-    # benchmarks/cell_hints.py). Kernels of 0.02 and hints at cost 1e-5 put every cell within
-    # 0.07 deg of its gait [11]; the hints stay out of the standardization pool, where such cheap
-    # costs would refuse every rollout near them [9, 10].
+    # [12] one round for the whole step (81 hints + 100 samples < 200): the hints are fitted
+    # together, not split across rounds of 40 that each undo part of the round before [11].
+    settings: {varianceMultiplier: 6, kernelStdDev: 0.06, samplesToStop: 100, testStates: 3, rolloutsPerRun: 200}
+    # [11, 12] Every cell of the 9x9 grid is set on its own to one gait: on the three uphill rows
+    # the gait that fell least (then cost least, median) in four nudged training episodes at the
+    # cell, of the mix an earlier run of this structure learned (section 8's policy), the
+    # defaults, the mix of steps 1-4 (the lean), at (-0.16, 0) eleven lean gaits of a scan and,
+    # at eleven cells of the rows -0.16 and -0.12, the defaults with other balancing amplitudes
+    # [12]; elsewhere the earlier run's mix, which fell nowhere there. Each omni unit's hint
+    # (omniA and omniB here, omniC and omniD in 6.1) is the cell's gait minus what steps 1-4 give
+    # there (the values: benchmarks/cell_hints.py). Kernels of 0.02 and hints at cost 1e-5 put
+    # every cell within 0.05 deg of its gait in one fit [11]; the hints stay out of the
+    # standardization pool, where such cheap costs would refuse every rollout near them [9, 10].
     units: {omniA: {kernelStdDev: 0.02, hintsInStandardizePool: false},
             omniB: {kernelStdDev: 0.02, hintsInStandardizePool: false}}
     hints:
@@ -130,7 +133,7 @@ steps:
         - {state: {s_frontal: -0.16, s_lateral: +0.16}, parameters: {O_hPitch: 35.19, O_kPitch: 6.32, O_aPitch: 1.23}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.16}, parameters: {O_hPitch: 35.43, O_kPitch: 6.81, O_aPitch: 3.19}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.12}, parameters: {O_hPitch: 37.31, O_kPitch: 7.00, O_aPitch: 2.86}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {O_hPitch: 27.33, O_kPitch: 5.00, O_aPitch: 1.73}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {O_hPitch: 37.73, O_kPitch: 6.36, O_aPitch: 3.61}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {O_hPitch: 37.73, O_kPitch: 6.36, O_aPitch: 3.61}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.00}, parameters: {O_hPitch: 0.00, O_kPitch: 0.00, O_aPitch: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {O_hPitch: 37.73, O_kPitch: 6.36, O_aPitch: 3.61}, cost: 1e-05}
@@ -212,7 +215,7 @@ steps:
         - {state: {s_frontal: -0.16, s_lateral: +0.16}, parameters: {A_flexHip: -0.82, A_flexKnee: -0.26}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.16}, parameters: {A_flexHip: 0.10, A_flexKnee: -0.87}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.12}, parameters: {A_flexHip: 0.04, A_flexKnee: -0.72}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {A_flexHip: 0.05, A_flexKnee: -0.08}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {A_flexHip: -1.18, A_flexKnee: 1.15}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {A_flexHip: -1.18, A_flexKnee: 1.15}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.00}, parameters: {A_flexHip: 0.00, A_flexKnee: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {A_flexHip: -1.18, A_flexKnee: 1.15}, cost: 1e-05}
@@ -294,8 +297,9 @@ steps:
     learn: [omniC, omniD]
     fixed: [frontalA, frontalB, lateralA, lateralB, omniA, omniB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
-    settings: {varianceMultiplier: 6, kernelStdDev: 0.06, samplesToStop: 100, testStates: 3}
-    # [11] omniC and omniD: the hints of 5.1's comment (minus lateralA and lateralB).
+    settings: {varianceMultiplier: 6, kernelStdDev: 0.06, samplesToStop: 100, testStates: 3, rolloutsPerRun: 200}
+    # [11, 12] omniC and omniD: the hints and the one round of 5.1's comments (minus lateralA and
+    # lateralB).
     units: {omniC: {kernelStdDev: 0.02, hintsInStandardizePool: false},
             omniD: {kernelStdDev: 0.02, hintsInStandardizePool: false}}
     hints:
@@ -311,7 +315,7 @@ steps:
         - {state: {s_frontal: -0.16, s_lateral: +0.16}, parameters: {C_left_hPitch: 0.12, C_left_kPitch: 0.49, C_right_hPitch: 0.10, C_right_kPitch: -0.27, O_aRoll: -0.35}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.16}, parameters: {C_left_hPitch: 0.04, C_left_kPitch: 0.76, C_right_hPitch: -0.32, C_right_kPitch: -0.41, O_aRoll: -0.43}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.12}, parameters: {C_left_hPitch: -0.15, C_left_kPitch: 0.81, C_right_hPitch: -0.58, C_right_kPitch: -0.03, O_aRoll: -0.48}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {C_left_hPitch: -0.35, C_left_kPitch: 0.59, C_right_hPitch: -0.77, C_right_kPitch: 0.59, O_aRoll: -0.37}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {C_left_hPitch: 0.40, C_left_kPitch: 1.72, C_right_hPitch: -0.01, C_right_kPitch: 0.38, O_aRoll: -1.10}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {C_left_hPitch: 0.66, C_left_kPitch: 0.37, C_right_hPitch: -0.23, C_right_kPitch: 0.27, O_aRoll: -1.34}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.00}, parameters: {C_left_hPitch: 0.00, C_left_kPitch: 0.00, C_right_hPitch: 0.00, C_right_kPitch: 0.00, O_aRoll: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {C_left_hPitch: 1.14, C_left_kPitch: -0.56, C_right_hPitch: -0.02, C_right_kPitch: 0.43, O_aRoll: -1.62}, cost: 1e-05}
@@ -384,8 +388,8 @@ steps:
       omniD:
         - {state: {s_frontal: -0.16, s_lateral: -0.16}, parameters: {A_balancingLeft: -0.35, A_balancingRight: 0.21}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.12}, parameters: {A_balancingLeft: -0.58, A_balancingRight: 0.19}, cost: 1e-05}
-        - {state: {s_frontal: -0.16, s_lateral: -0.08}, parameters: {A_balancingLeft: -0.91, A_balancingRight: -0.53}, cost: 1e-05}
-        - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {A_balancingLeft: -1.71, A_balancingRight: -0.61}, cost: 1e-05}
+        - {state: {s_frontal: -0.16, s_lateral: -0.08}, parameters: {A_balancingLeft: -0.91, A_balancingRight: 3.47}, cost: 1e-05}
+        - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {A_balancingLeft: -1.71, A_balancingRight: 3.39}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {A_balancingLeft: -2.58, A_balancingRight: -0.77}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.04}, parameters: {A_balancingLeft: -2.54, A_balancingRight: -0.53}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.08}, parameters: {A_balancingLeft: -1.61, A_balancingRight: 0.00}, cost: 1e-05}
@@ -393,11 +397,11 @@ steps:
         - {state: {s_frontal: -0.16, s_lateral: +0.16}, parameters: {A_balancingLeft: -0.55, A_balancingRight: 0.17}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.16}, parameters: {A_balancingLeft: -0.50, A_balancingRight: 0.22}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.12}, parameters: {A_balancingLeft: -0.85, A_balancingRight: 0.19}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {A_balancingLeft: -1.13, A_balancingRight: -0.04}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {A_balancingLeft: -1.71, A_balancingRight: -0.61}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {A_balancingLeft: -0.91, A_balancingRight: 3.47}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {A_balancingLeft: 2.29, A_balancingRight: -0.61}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.00}, parameters: {A_balancingLeft: 0.00, A_balancingRight: 0.00}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {A_balancingLeft: -2.54, A_balancingRight: -0.53}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: +0.08}, parameters: {A_balancingLeft: -1.61, A_balancingRight: 0.00}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {A_balancingLeft: 1.46, A_balancingRight: -0.53}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: +0.08}, parameters: {A_balancingLeft: 2.39, A_balancingRight: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.12}, parameters: {A_balancingLeft: -1.02, A_balancingRight: -0.07}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.16}, parameters: {A_balancingLeft: -0.85, A_balancingRight: 0.16}, cost: 1e-05}
         - {state: {s_frontal: -0.08, s_lateral: -0.16}, parameters: {A_balancingLeft: -0.53, A_balancingRight: 0.17}, cost: 1e-05}
