@@ -5,13 +5,15 @@ Each ``--candidate NAME=JSON`` is one gait measured by `darwin_perturb.py` (nudg
 cells): the defaults when the JSON names no policy, else ``--policy``'s gait (only the primitives
 the JSON names, if it names any), with the values it held fixed (``--base``). At each cell, of the
 candidates that measured it, the gait with the fewest falls wins, then the one with the lowest
-median cost; a cell none measured takes ``--otherwise``. An omni unit's hint at a cell is the
+median cost; a cell none measured takes ``--otherwise``. A ``--check NAME=JSON`` is more nudged walks
+of candidate NAME's gait (in another episode: the evaluation's, say); their falls count with NAME's
+at the cells they walked, and NAME's median cost stays its own. An omni unit's hint at a cell is the
 winner's value of the unit's parameters minus what the fixed primitives give there, so that the
 whole mix at the cell is the winning gait.
 
     .venv/bin/python benchmarks/cell_hints.py --policy P --fixed frontalA,frontalB,lateralA,lateralB \\
         --units omniA,omniB,omniC,omniD --candidate learned=A.json --candidate defaults=B.json \\
-        --otherwise learned --cost 0.0001 --out hints.yaml
+        --otherwise learned --cost 0.0001 --out hints.yaml [--check learned=C.json]
 
 Prints the choice at each measured cell (a markdown table); writes the hints, one YAML block per
 unit, to paste under the steps' ``hints:``.
@@ -57,15 +59,43 @@ def candidate_gait(policy: Policy, record: dict):
     return offsets
 
 
-def verdicts(record: dict) -> dict[tuple[float, float], tuple[int, float]]:
-    """(falls, median cost) of the nudged walks at each measured cell."""
+def walks(record: dict) -> dict[tuple[float, float], list[tuple[bool, float]]]:
+    """(fell, cost) of each nudged walk at each measured cell, in the record's first episode."""
     episode = record["episodes"][0]
     out: dict[tuple[float, float], list] = {}
     for case in record["cases"]:
         walk = case["episodes"][episode]
-        out.setdefault(tuple(round(v, 6) for v in case["state"]), []).append(walk)
-    return {cell: (sum(w["fell"] for w in walks), statistics.median(w["normalized"] for w in walks))
-            for cell, walks in out.items()}
+        out.setdefault(tuple(round(v, 6) for v in case["state"]), []).append((walk["fell"], walk["normalized"]))
+    return out
+
+
+def add_check(name: str, path: str, records: dict, checked: dict) -> None:
+    """A check record's walks join candidate ``name``'s, where the check walked the same gait."""
+    if name not in records:
+        sys.exit(f"--check {name}: not a candidate ({', '.join(records)})")
+    check = json.loads(Path(path).read_text())
+    gait = ("policy", "primitives", "base")
+    if any((check.get(k) or None) != (records[name].get(k) or None) for k in gait):
+        sys.exit(f"--check {name}={path} walked another gait than candidate {name} (its policy, primitives or base differ)")
+    for cell, more in walks(check).items():
+        if cell not in checked[name]:
+            sys.exit(f"--check {name}={path} walked {cell}, where candidate {name} has no walks")
+        checked[name][cell] = checked[name][cell] + more
+
+
+def ranking(rule: str, fall_cost: float):
+    """The key a cell's winner minimises, from a candidate's own walks and its checks' there."""
+    def falls_first(own, checks):
+        return sum(f for f, _ in own + checks), statistics.median(c for _, c in own)
+
+    def with_fall_rule(own, checks):
+        return (statistics.fmean(max(c, fall_cost) if f else c for f, c in own + checks),)
+    return falls_first if rule == "falls" else with_fall_rule
+
+
+def label(name: str, all_walks: list, score: tuple, rule: str) -> str:
+    falls = sum(f for f, _ in all_walks)
+    return f"{name} {falls}" if rule == "falls" else f"{name} {falls}/{len(all_walks)} {score[0]:.3f}"
 
 
 def main() -> None:
@@ -74,6 +104,12 @@ def main() -> None:
     ap.add_argument("--fixed", required=True, help="A,B,...: the primitives learned before the omni steps")
     ap.add_argument("--units", required=True, help="A,B,...: the omni units to hint")
     ap.add_argument("--candidate", action="append", required=True, help="NAME=darwin_perturb.py JSON")
+    ap.add_argument("--check", action="append", default=[],
+                    help="NAME=darwin_perturb.py JSON: more walks of candidate NAME; their falls count with its")
+    ap.add_argument("--rule", choices=("falls", "fall-cost"), default="falls",
+                    help="falls: fewest falls, then the lowest median cost of the candidate's own walks; "
+                         "fall-cost: the lowest mean cost over all its walks, a fall costing at least --fall-cost")
+    ap.add_argument("--fall-cost", type=float, default=2.0)
     ap.add_argument("--otherwise", required=True, help="the candidate for cells not measured")
     ap.add_argument("--grid", default="-0.16:0.16:9", help="LOW:HIGH:N for both states")
     ap.add_argument("--cost", type=float, required=True, help="every hint's cost")
@@ -89,11 +125,16 @@ def main() -> None:
     hinted = [p for u in units for p in u.parameters]
     if len(hinted) != len(set(hinted)):
         sys.exit("--units must map disjoint parameters: each parameter's hint is the whole change there")
-    gaits, measured = {}, {}
+    gaits, own, checked, records = {}, {}, {}, {}
     for item in args.candidate:
         name, _, path = item.partition("=")
-        record = json.loads(Path(path).read_text())
-        gaits[name], measured[name] = candidate_gait(policy, record), verdicts(record)
+        records[name] = json.loads(Path(path).read_text())
+        gaits[name], own[name] = candidate_gait(policy, records[name]), walks(records[name])
+        checked[name] = {cell: [] for cell in own[name]}
+    for item in args.check:
+        name, _, path = item.partition("=")
+        add_check(name, path, records, checked)
+    key = ranking(args.rule, args.fall_cost)
     if args.otherwise not in gaits:
         sys.exit(f"--otherwise {args.otherwise} is not a candidate ({', '.join(gaits)})")
     base = replace(policy, primitives=tuple(fixed))
@@ -105,12 +146,14 @@ def main() -> None:
         row = []
         for lat in axis:
             cell = (f, lat)
-            here = [n for n in gaits if cell in measured[n]]
+            here = [n for n in gaits if cell in own[n]]
             if here:
-                winner = min(here, key=lambda n: measured[n][cell])
-                rest = sorted((measured[n][cell], n) for n in here if n != winner)
-                row.append(f"{winner} {measured[winner][cell][0]}"
-                           + (f" ({rest[0][1]} {rest[0][0][0]})" if rest else ""))
+                score = {n: key(own[n][cell], checked[n][cell]) for n in here}
+                winner = min(here, key=score.get)
+                rest = sorted((score[n], n) for n in here if n != winner)
+                row.append(label(winner, own[winner][cell] + checked[winner][cell], score[winner], args.rule)
+                           + (f" ({label(rest[0][1], own[rest[0][1]][cell] + checked[rest[0][1]][cell], rest[0][0], args.rule)})"
+                              if rest else ""))
             else:
                 winner = args.otherwise
             target = gaits[winner](cell) - base.offsets(np.array([cell]))[0]
@@ -120,7 +163,8 @@ def main() -> None:
                                      f"parameters: {{{values}}}, cost: {args.cost:g}}}")
         if row:
             print(f"| {f:+.2f} | " + " | ".join(row) + " |")
-    print("(the winner and its falls in the nudged walks; in brackets the runner-up and its falls)")
+    print("(the winner and its falls in the nudged walks; in brackets the runner-up and its falls)" if args.rule == "falls" else
+          "(the winner: falls / walks, mean cost with the fall rule; in brackets the runner-up's)")
     args.out.write_text("".join(f"{name}:\n" + "".join(f"  {line}\n" for line in lines)
                                 for name, lines in hints.items()))
 

@@ -108,12 +108,13 @@ steps:
     # [12] one round for the whole step (81 hints + 100 samples < 200): the hints are fitted
     # together, not split across rounds of 40 that each undo part of the round before [11].
     settings: {varianceMultiplier: 6, kernelStdDev: 0.06, samplesToStop: 100, testStates: 3, rolloutsPerRun: 200}
-    # [11, 12] Every cell of the 9x9 grid is set on its own to one gait: on the three uphill rows
-    # the gait that fell least (then cost least, median) in four nudged training episodes at the
-    # cell, of the mix an earlier run of this structure learned (section 8's policy), the
-    # defaults, the mix of steps 1-4 (the lean), at (-0.16, 0) eleven lean gaits of a scan and,
-    # at eleven cells of the rows -0.16 and -0.12, the defaults with other balancing amplitudes
-    # [12]; elsewhere the earlier run's mix, which fell nowhere there. Each omni unit's hint
+    # [11, 12, 13] Every cell of the 9x9 grid is set on its own to one gait: on the three uphill
+    # rows the gait with the lowest mean cost, a fall costing 2, over four nudged training
+    # episodes at the cell and, on the rows -0.16 and -0.12, four nudged thesis episodes [13]; of
+    # the mix an earlier run of this structure learned (section 8's policy), the defaults, the
+    # mix of steps 1-4 (the lean), at (-0.16, 0) eleven lean gaits of a scan, at eleven cells of
+    # the rows -0.16 and -0.12 the defaults with other balancing amplitudes [12] and at ten the
+    # lean with larger ones [13]; elsewhere the earlier run's mix, which fell nowhere there. Each omni unit's hint
     # (omniA and omniB here, omniC and omniD in 6.1) is the cell's gait minus what steps 1-4 give
     # there (the values: benchmarks/cell_hints.py). Kernels of 0.02 and hints at cost 1e-5 put
     # every cell within 0.05 deg of its gait in one fit [11]; the hints stay out of the
@@ -126,7 +127,7 @@ steps:
         - {state: {s_frontal: -0.16, s_lateral: -0.12}, parameters: {O_hPitch: 40.69, O_kPitch: 7.40, O_aPitch: 1.30}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.08}, parameters: {O_hPitch: 38.11, O_kPitch: 7.06, O_aPitch: 0.56}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {O_hPitch: 38.11, O_kPitch: 7.06, O_aPitch: 0.56}, cost: 1e-05}
-        - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {O_hPitch: 8.11, O_kPitch: 2.06, O_aPitch: 2.56}, cost: 1e-05}
+        - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {O_hPitch: 0.00, O_kPitch: 0.00, O_aPitch: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.04}, parameters: {O_hPitch: 38.11, O_kPitch: 7.06, O_aPitch: 0.56}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.08}, parameters: {O_hPitch: 38.11, O_kPitch: 7.06, O_aPitch: 0.56}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.12}, parameters: {O_hPitch: 40.77, O_kPitch: 7.22, O_aPitch: 1.40}, cost: 1e-05}
@@ -138,7 +139,7 @@ steps:
         - {state: {s_frontal: -0.12, s_lateral: +0.00}, parameters: {O_hPitch: 0.00, O_kPitch: 0.00, O_aPitch: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {O_hPitch: 37.73, O_kPitch: 6.36, O_aPitch: 3.61}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.08}, parameters: {O_hPitch: 37.73, O_kPitch: 6.36, O_aPitch: 3.61}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: +0.12}, parameters: {O_hPitch: 37.48, O_kPitch: 6.58, O_aPitch: 3.10}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: +0.12}, parameters: {O_hPitch: 37.73, O_kPitch: 6.36, O_aPitch: 3.61}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.16}, parameters: {O_hPitch: 35.52, O_kPitch: 6.62, O_aPitch: 3.38}, cost: 1e-05}
         - {state: {s_frontal: -0.08, s_lateral: -0.16}, parameters: {O_hPitch: 21.25, O_kPitch: 4.79, O_aPitch: 3.11}, cost: 1e-05}
         - {state: {s_frontal: -0.08, s_lateral: -0.12}, parameters: {O_hPitch: 18.58, O_kPitch: 4.11, O_aPitch: 2.31}, cost: 1e-05}
@@ -208,7 +209,7 @@ steps:
         - {state: {s_frontal: -0.16, s_lateral: -0.12}, parameters: {A_flexHip: 0.16, A_flexKnee: -0.39}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.08}, parameters: {A_flexHip: -0.93, A_flexKnee: 1.39}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {A_flexHip: -0.93, A_flexKnee: 1.39}, cost: 1e-05}
-        - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {A_flexHip: -0.93, A_flexKnee: 7.39}, cost: 1e-05}
+        - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {A_flexHip: 0.00, A_flexKnee: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.04}, parameters: {A_flexHip: -0.93, A_flexKnee: 1.39}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.08}, parameters: {A_flexHip: -0.93, A_flexKnee: 1.39}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.12}, parameters: {A_flexHip: -0.68, A_flexKnee: -0.11}, cost: 1e-05}
@@ -220,7 +221,7 @@ steps:
         - {state: {s_frontal: -0.12, s_lateral: +0.00}, parameters: {A_flexHip: 0.00, A_flexKnee: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {A_flexHip: -1.18, A_flexKnee: 1.15}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.08}, parameters: {A_flexHip: -1.18, A_flexKnee: 1.15}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: +0.12}, parameters: {A_flexHip: -0.64, A_flexKnee: -0.25}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: +0.12}, parameters: {A_flexHip: -1.18, A_flexKnee: 1.15}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.16}, parameters: {A_flexHip: -0.88, A_flexKnee: -0.45}, cost: 1e-05}
         - {state: {s_frontal: -0.08, s_lateral: -0.16}, parameters: {A_flexHip: -0.17, A_flexKnee: -0.92}, cost: 1e-05}
         - {state: {s_frontal: -0.08, s_lateral: -0.12}, parameters: {A_flexHip: -0.23, A_flexKnee: -0.76}, cost: 1e-05}
@@ -308,7 +309,7 @@ steps:
         - {state: {s_frontal: -0.16, s_lateral: -0.12}, parameters: {C_left_hPitch: -0.26, C_left_kPitch: 1.01, C_right_hPitch: -0.33, C_right_kPitch: -0.11, O_aRoll: -0.29}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.08}, parameters: {C_left_hPitch: 0.40, C_left_kPitch: 1.72, C_right_hPitch: -0.01, C_right_kPitch: 0.38, O_aRoll: -1.10}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {C_left_hPitch: 0.66, C_left_kPitch: 0.37, C_right_hPitch: -0.23, C_right_kPitch: 0.27, O_aRoll: -1.34}, cost: 1e-05}
-        - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {C_left_hPitch: 0.97, C_left_kPitch: -0.55, C_right_hPitch: -0.31, C_right_kPitch: 0.16, O_aRoll: -1.59}, cost: 1e-05}
+        - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {C_left_hPitch: 0.00, C_left_kPitch: 0.00, C_right_hPitch: 0.00, C_right_kPitch: 0.00, O_aRoll: -1.59}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.04}, parameters: {C_left_hPitch: 1.14, C_left_kPitch: -0.56, C_right_hPitch: -0.02, C_right_kPitch: 0.43, O_aRoll: -1.62}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.08}, parameters: {C_left_hPitch: 1.64, C_left_kPitch: 0.08, C_right_hPitch: 0.52, C_right_kPitch: 1.11, O_aRoll: -1.37}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.12}, parameters: {C_left_hPitch: -0.08, C_left_kPitch: 0.62, C_right_hPitch: 0.24, C_right_kPitch: -0.39, O_aRoll: -0.41}, cost: 1e-05}
@@ -320,7 +321,7 @@ steps:
         - {state: {s_frontal: -0.12, s_lateral: +0.00}, parameters: {C_left_hPitch: 0.00, C_left_kPitch: 0.00, C_right_hPitch: 0.00, C_right_kPitch: 0.00, O_aRoll: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {C_left_hPitch: 1.14, C_left_kPitch: -0.56, C_right_hPitch: -0.02, C_right_kPitch: 0.43, O_aRoll: -1.62}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.08}, parameters: {C_left_hPitch: 1.64, C_left_kPitch: 0.08, C_right_hPitch: 0.52, C_right_kPitch: 1.11, O_aRoll: -1.37}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: +0.12}, parameters: {C_left_hPitch: -0.20, C_left_kPitch: 0.59, C_right_hPitch: 0.14, C_right_kPitch: -0.69, O_aRoll: -0.52}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: +0.12}, parameters: {C_left_hPitch: 2.16, C_left_kPitch: 0.71, C_right_hPitch: 0.94, C_right_kPitch: 1.49, O_aRoll: -1.06}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.16}, parameters: {C_left_hPitch: 0.07, C_left_kPitch: 0.38, C_right_hPitch: 0.03, C_right_kPitch: -0.59, O_aRoll: -0.44}, cost: 1e-05}
         - {state: {s_frontal: -0.08, s_lateral: -0.16}, parameters: {C_left_hPitch: 0.09, C_left_kPitch: 0.46, C_right_hPitch: -0.50, C_right_kPitch: -0.25, O_aRoll: -0.44}, cost: 1e-05}
         - {state: {s_frontal: -0.08, s_lateral: -0.12}, parameters: {C_left_hPitch: 0.08, C_left_kPitch: 0.32, C_right_hPitch: -0.79, C_right_kPitch: 0.19, O_aRoll: -0.45}, cost: 1e-05}
@@ -388,11 +389,11 @@ steps:
       omniD:
         - {state: {s_frontal: -0.16, s_lateral: -0.16}, parameters: {A_balancingLeft: -0.35, A_balancingRight: 0.21}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.12}, parameters: {A_balancingLeft: -0.58, A_balancingRight: 0.19}, cost: 1e-05}
-        - {state: {s_frontal: -0.16, s_lateral: -0.08}, parameters: {A_balancingLeft: -0.91, A_balancingRight: 3.47}, cost: 1e-05}
+        - {state: {s_frontal: -0.16, s_lateral: -0.08}, parameters: {A_balancingLeft: -0.91, A_balancingRight: -0.53}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {A_balancingLeft: -1.71, A_balancingRight: 3.39}, cost: 1e-05}
-        - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {A_balancingLeft: -2.58, A_balancingRight: -0.77}, cost: 1e-05}
+        - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {A_balancingLeft: 11.42, A_balancingRight: 9.23}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.04}, parameters: {A_balancingLeft: -2.54, A_balancingRight: -0.53}, cost: 1e-05}
-        - {state: {s_frontal: -0.16, s_lateral: +0.08}, parameters: {A_balancingLeft: -1.61, A_balancingRight: 0.00}, cost: 1e-05}
+        - {state: {s_frontal: -0.16, s_lateral: +0.08}, parameters: {A_balancingLeft: -5.61, A_balancingRight: 4.00}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.12}, parameters: {A_balancingLeft: -0.66, A_balancingRight: -0.02}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.16}, parameters: {A_balancingLeft: -0.55, A_balancingRight: 0.17}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.16}, parameters: {A_balancingLeft: -0.50, A_balancingRight: 0.22}, cost: 1e-05}
@@ -400,9 +401,9 @@ steps:
         - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {A_balancingLeft: -0.91, A_balancingRight: 3.47}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {A_balancingLeft: 2.29, A_balancingRight: -0.61}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.00}, parameters: {A_balancingLeft: 0.00, A_balancingRight: 0.00}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {A_balancingLeft: 1.46, A_balancingRight: -0.53}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: +0.08}, parameters: {A_balancingLeft: 2.39, A_balancingRight: 0.00}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: +0.12}, parameters: {A_balancingLeft: -1.02, A_balancingRight: -0.07}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {A_balancingLeft: -6.54, A_balancingRight: 3.47}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: +0.08}, parameters: {A_balancingLeft: -1.61, A_balancingRight: 4.00}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: +0.12}, parameters: {A_balancingLeft: -0.68, A_balancingRight: 0.24}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.16}, parameters: {A_balancingLeft: -0.85, A_balancingRight: 0.16}, cost: 1e-05}
         - {state: {s_frontal: -0.08, s_lateral: -0.16}, parameters: {A_balancingLeft: -0.53, A_balancingRight: 0.17}, cost: 1e-05}
         - {state: {s_frontal: -0.08, s_lateral: -0.12}, parameters: {A_balancingLeft: -0.91, A_balancingRight: 0.12}, cost: 1e-05}

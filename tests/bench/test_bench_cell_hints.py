@@ -26,11 +26,12 @@ def record(path, policy, walks, primitives=None, base=None):
     return path
 
 
-def cell_hints(tmp_path, *candidates, otherwise="learned", units=",".join(UNITS)):
+def cell_hints(tmp_path, *candidates, otherwise="learned", units=",".join(UNITS), checks=()):
     out = tmp_path / "hints.yaml"
     proc = subprocess.run(
         [sys.executable, str(ROOT / "benchmarks" / "cell_hints.py"), "--policy", str(POLICY),
          "--fixed", ",".join(FIXED), "--units", units, *[f"--candidate={c}" for c in candidates],
+         *[f"--check={c}" for c in checks],
          "--otherwise", otherwise, "--grid=-0.16:0.16:3", "--cost", "1e-05", "--out", str(out)],
         capture_output=True, text=True)
     return proc, (load_text(out.read_text()).data if out.exists() else None)  # as a structure reads it
@@ -94,3 +95,31 @@ def test_unknown_or_overlapping_units_are_refused(tmp_path):
     assert proc.returncode != 0 and "has no primitive omniZ" in proc.stderr and hints is None
     proc, hints = cell_hints(tmp_path, f"c={c}", otherwise="c", units="omniA,omniA")
     assert proc.returncode != 0 and "--units must map disjoint parameters" in proc.stderr and hints is None
+
+
+def test_a_check_adds_its_falls_to_its_candidate_and_keeps_the_candidate_median(tmp_path):
+    cell = (-0.16, 0.0)
+    first = record(tmp_path / "first.json", None, {cell: [(False, 0.2), (False, 0.2)]}, base={"O_hPitch": -55.0})
+    second = record(tmp_path / "second.json", None, {cell: [(False, 0.3), (False, 0.3)]})
+    proc, _ = cell_hints(tmp_path, f"first={first}", f"second={second}", otherwise="second")
+    assert proc.returncode == 0, proc.stderr
+    assert "first 0 (second 0)" in proc.stdout
+    long_walks = record(tmp_path / "long.json", None, {cell: [(True, 0.01), (False, 0.01)]}, base={"O_hPitch": -55.0})
+    proc, hints = cell_hints(tmp_path, f"first={first}", f"second={second}", otherwise="second",
+                             checks=[f"first={long_walks}"])
+    assert proc.returncode == 0, proc.stderr
+    assert "second 0 (first 1)" in proc.stdout  # the check's fall, not its lower cost, decides
+    np.testing.assert_allclose(mix_at(hints, Policy.load(POLICY), cell), 0.0, atol=0.006)  # second: the defaults
+
+
+def test_a_check_of_another_gait_or_cell_is_refused(tmp_path):
+    cell = (0.0, 0.0)
+    c = record(tmp_path / "c.json", None, {cell: [(False, 0.1)]})
+    other = record(tmp_path / "o.json", None, {cell: [(True, 0.1)]}, base={"O_hPitch": -55.0})
+    proc, hints = cell_hints(tmp_path, f"c={c}", otherwise="c", checks=[f"c={other}"])
+    assert proc.returncode != 0 and "walked another gait than candidate c" in proc.stderr and hints is None
+    elsewhere = record(tmp_path / "e.json", None, {(-0.16, 0.0): [(True, 0.1)]})
+    proc, _ = cell_hints(tmp_path, f"c={c}", otherwise="c", checks=[f"c={elsewhere}"])
+    assert proc.returncode != 0 and "where candidate c has no walks" in proc.stderr
+    proc, _ = cell_hints(tmp_path, f"c={c}", otherwise="c", checks=[f"d={elsewhere}"])
+    assert proc.returncode != 0 and "--check d: not a candidate (c)" in proc.stderr
