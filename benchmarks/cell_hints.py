@@ -93,9 +93,10 @@ def ranking(rule: str, fall_cost: float):
     return falls_first if rule == "falls" else with_fall_rule
 
 
-def label(name: str, all_walks: list, score: tuple, rule: str) -> str:
+def label(all_walks: list, score: tuple, rule: str) -> str:
+    """What the table shows of a candidate at a cell: its falls (and, by the fall rule, its walks and mean)."""
     falls = sum(f for f, _ in all_walks)
-    return f"{name} {falls}" if rule == "falls" else f"{name} {falls}/{len(all_walks)} {score[0]:.3f}"
+    return f"{falls}" if rule == "falls" else f"{falls}/{len(all_walks)} {score[0]:.3f}"
 
 
 def main() -> None:
@@ -140,6 +141,7 @@ def main() -> None:
     base = replace(policy, primitives=tuple(fixed))
     axis = grid_axis(args.grid)
     hints: dict[str, list[str]] = {u.name: [] for u in units}
+    unconfirmed = []  # a cell some check walked, won by a candidate no check walked there
     print("| s_frontal \\ s_lateral | " + " | ".join(f"{v:+.2f}" for v in axis) + " |")
     print("|---|" + "---|" * len(axis))
     for f in axis:
@@ -150,10 +152,11 @@ def main() -> None:
             if here:
                 score = {n: key(own[n][cell], checked[n][cell]) for n in here}
                 winner = min(here, key=score.get)
-                rest = sorted((score[n], n) for n in here if n != winner)
-                row.append(label(winner, own[winner][cell] + checked[winner][cell], score[winner], args.rule)
-                           + (f" ({label(rest[0][1], own[rest[0][1]][cell] + checked[rest[0][1]][cell], rest[0][0], args.rule)})"
-                              if rest else ""))
+                if any(checked[n][cell] for n in here) and not checked[winner][cell]:
+                    unconfirmed.append(f"{winner} at ({f:+.2f}, {lat:+.2f})")
+                runner = min((n for n in here if n != winner), key=lambda n: (score[n], n), default=None)
+                shown = {n: label(own[n][cell] + checked[n][cell], score[n], args.rule) for n in (winner, runner) if n}
+                row.append(f"{winner} {shown[winner]}" + (f" ({runner} {shown[runner]})" if runner else ""))
             else:
                 winner = args.otherwise
             target = gaits[winner](cell) - base.offsets(np.array([cell]))[0]
@@ -165,6 +168,9 @@ def main() -> None:
             print(f"| {f:+.2f} | " + " | ".join(row) + " |")
     print("(the winner and its falls in the nudged walks; in brackets the runner-up and its falls)" if args.rule == "falls" else
           "(the winner: falls / walks, mean cost with the fall rule; in brackets the runner-up's)")
+    if unconfirmed:
+        print("not yet checked, and winning where others were: " + "; ".join(unconfirmed)
+              + " (walk them in the checks' episode, then run this again)")
     args.out.write_text("".join(f"{name}:\n" + "".join(f"  {line}\n" for line in lines)
                                 for name, lines in hints.items()))
 

@@ -26,12 +26,12 @@ def record(path, policy, walks, primitives=None, base=None):
     return path
 
 
-def cell_hints(tmp_path, *candidates, otherwise="learned", units=",".join(UNITS), checks=()):
+def cell_hints(tmp_path, *candidates, otherwise="learned", units=",".join(UNITS), checks=(), rule=()):
     out = tmp_path / "hints.yaml"
     proc = subprocess.run(
         [sys.executable, str(ROOT / "benchmarks" / "cell_hints.py"), "--policy", str(POLICY),
          "--fixed", ",".join(FIXED), "--units", units, *[f"--candidate={c}" for c in candidates],
-         *[f"--check={c}" for c in checks],
+         *[f"--check={c}" for c in checks], *rule,
          "--otherwise", otherwise, "--grid=-0.16:0.16:3", "--cost", "1e-05", "--out", str(out)],
         capture_output=True, text=True)
     return proc, (load_text(out.read_text()).data if out.exists() else None)  # as a structure reads it
@@ -123,3 +123,25 @@ def test_a_check_of_another_gait_or_cell_is_refused(tmp_path):
     assert proc.returncode != 0 and "where candidate c has no walks" in proc.stderr
     proc, _ = cell_hints(tmp_path, f"c={c}", otherwise="c", checks=[f"d={elsewhere}"])
     assert proc.returncode != 0 and "--check d: not a candidate (c)" in proc.stderr
+
+
+def test_the_fall_rule_prices_a_fall_at_its_cost_and_flags_winners_no_check_walked(tmp_path):
+    cell = (-0.16, 0.0)
+    risky = record(tmp_path / "risky.json", None, {cell: [(True, 0.1)] + [(False, 0.1)] * 3}, base={"O_hPitch": -55.0})
+    safe = record(tmp_path / "safe.json", None, {cell: [(False, 0.6)] * 4})
+    proc, _ = cell_hints(tmp_path, f"risky={risky}", f"safe={safe}", otherwise="safe")
+    assert "safe 0 (risky 1)" in proc.stdout  # fewest falls first
+    proc, hints = cell_hints(tmp_path, f"risky={risky}", f"safe={safe}", otherwise="safe", rule=["--rule", "fall-cost"])
+    assert proc.returncode == 0, proc.stderr
+    assert "risky 1/4 0.575 (safe 0/4 0.600)" in proc.stdout  # (2 + 3 x 0.1) / 4 against 0.6
+    assert "not yet checked" not in proc.stdout  # no candidate was checked anywhere
+    policy = Policy.load(POLICY)
+    want = np.zeros(len(policy.parameters))
+    j = policy.parameters.index("O_hPitch")
+    want[j] = -55.0 - policy.defaults[j]
+    np.testing.assert_allclose(mix_at(hints, policy, cell), want, atol=0.006)  # the risky gait, hinted
+    more = record(tmp_path / "more.json", None, {cell: [(False, 0.6)] * 4})
+    proc, _ = cell_hints(tmp_path, f"risky={risky}", f"safe={safe}", otherwise="safe", rule=["--rule", "fall-cost"],
+                         checks=[f"safe={more}"])
+    assert "risky 1/4 0.575 (safe 0/8 0.600)" in proc.stdout
+    assert "not yet checked, and winning where others were: risky at (-0.16, +0.00)" in proc.stdout
