@@ -1,15 +1,18 @@
 """Hints that make the omni steps of a quick structure walk one chosen gait at each cell of the
-evaluation grid (docs/darwin_learning.md, section 11).
+evaluation grid (docs/darwin_learning.md, sections 11-13).
 
 Each ``--candidate NAME=JSON`` is one gait measured by `darwin_perturb.py` (nudged walks at some
 cells): the defaults when the JSON names no policy, else ``--policy``'s gait (only the primitives
-the JSON names, if it names any), with the values it held fixed (``--base``). At each cell, of the
-candidates that measured it, the gait with the fewest falls wins, then the one with the lowest
-median cost; a cell none measured takes ``--otherwise``. A ``--check NAME=JSON`` is more nudged walks
-of candidate NAME's gait (in another episode: the evaluation's, say); their falls count with NAME's
-at the cells they walked, and NAME's median cost stays its own. An omni unit's hint at a cell is the
-winner's value of the unit's parameters minus what the fixed primitives give there, so that the
-whole mix at the cell is the winning gait.
+the JSON names, if it names any), with the values it held fixed (``--base``). A ``--check
+NAME=JSON`` is more nudged walks of candidate NAME's gait (in another episode: the evaluation's,
+say), which join NAME's at the cells they walked. At each cell, of the candidates that measured
+it, the winner is by ``--rule falls`` the gait with the fewest falls in all its walks, then the
+lowest median cost of its own (section 11); by ``--rule fall-cost`` the lowest mean cost over all
+its walks, a fall costing at least ``--fall-cost`` (section 13). A cell none measured takes
+``--otherwise``. Where a check walked some candidate at a cell but the winner has no check there,
+the table is followed by a line naming it: walk it too, and run this again. An omni unit's hint
+at a cell is the winner's value of the unit's parameters minus what the fixed primitives give
+there, so that the whole mix at the cell is the winning gait.
 
     .venv/bin/python benchmarks/cell_hints.py --policy P --fixed frontalA,frontalB,lateralA,lateralB \\
         --units omniA,omniB,omniC,omniD --candidate learned=A.json --candidate defaults=B.json \\
@@ -106,7 +109,7 @@ def main() -> None:
     ap.add_argument("--units", required=True, help="A,B,...: the omni units to hint")
     ap.add_argument("--candidate", action="append", required=True, help="NAME=darwin_perturb.py JSON")
     ap.add_argument("--check", action="append", default=[],
-                    help="NAME=darwin_perturb.py JSON: more walks of candidate NAME; their falls count with its")
+                    help="NAME=darwin_perturb.py JSON: more walks of candidate NAME's gait")
     ap.add_argument("--rule", choices=("falls", "fall-cost"), default="falls",
                     help="falls: fewest falls, then the lowest median cost of the candidate's own walks; "
                          "fall-cost: the lowest mean cost over all its walks, a fall costing at least --fall-cost")
@@ -116,6 +119,8 @@ def main() -> None:
     ap.add_argument("--cost", type=float, required=True, help="every hint's cost")
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args()
+    if not np.isfinite(args.fall_cost):
+        sys.exit(f"--fall-cost {args.fall_cost}: give a finite cost")
     policy = Policy.load(args.policy)
     by_name = {p.name: p for p in policy.primitives}
     unknown = [n for n in args.fixed.split(",") + args.units.split(",") if n not in by_name]
