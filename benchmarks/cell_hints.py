@@ -83,7 +83,7 @@ def add_check(name: str, path: str, records: dict, checked: dict) -> None:
     for cell, more in walks(check).items():
         if cell not in checked[name]:
             sys.exit(f"--check {name}={path} walked {cell}, where candidate {name} has no walks")
-        checked[name][cell] = checked[name][cell] + more
+        checked[name][cell] += more
 
 
 def ranking(rule: str, fall_cost: float):

@@ -110,6 +110,9 @@ def test_a_check_adds_its_falls_to_its_candidate_and_keeps_the_candidate_median(
     assert proc.returncode == 0, proc.stderr
     assert "second 0 (first 1)" in proc.stdout  # the check's fall, not its lower cost, decides
     np.testing.assert_allclose(mix_at(hints, Policy.load(POLICY), cell), 0.0, atol=0.006)  # second: the defaults
+    cheap = record(tmp_path / "cheap.json", None, {cell: [(False, 0.01)] * 4})
+    proc, _ = cell_hints(tmp_path, f"first={first}", f"second={second}", otherwise="second", checks=[f"second={cheap}"])
+    assert "first 0 (second 0)" in proc.stdout  # second's cheaper check walks leave its own median 0.3
 
 
 def test_a_check_of_another_gait_or_cell_is_refused(tmp_path):
