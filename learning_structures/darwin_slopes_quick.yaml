@@ -108,17 +108,18 @@ steps:
     # [12] one round for the whole step (81 hints + 100 samples < 200): the hints are fitted
     # together, not split across rounds of 40 that each undo part of the round before [11].
     settings: {varianceMultiplier: 6, kernelStdDev: 0.06, samplesToStop: 100, testStates: 3, rolloutsPerRun: 200}
-    # [11, 12, 13] Every cell of the 9x9 grid is set on its own to one gait: on the three uphill
-    # rows the gait with the lowest mean cost, a fall costing 2, over four nudged training
-    # episodes at the cell and, on the rows -0.16 and -0.12, four nudged thesis episodes [13]; of
+    # [11-14] Every cell of the 9x9 grid is set on its own to one gait: on the three uphill rows
+    # the gait with the lowest mean cost, a fall costing 2, over four nudged training episodes at
+    # the cell and, on the rows -0.16 and -0.12, four or more nudged thesis episodes [13, 14]; of
     # the mix an earlier run of this structure learned (section 8's policy), the defaults, the
     # mix of steps 1-4 (the lean), at (-0.16, 0) eleven lean gaits of a scan, at eleven cells of
-    # the rows -0.16 and -0.12 the defaults with other balancing amplitudes [12] and at ten the
-    # lean with larger ones [13]; elsewhere the earlier run's mix, which fell nowhere there. Each omni unit's hint
-    # (omniA and omniB here, omniC and omniD in 6.1) is the cell's gait minus what steps 1-4 give
-    # there (the values: benchmarks/cell_hints.py). Kernels of 0.02 and hints at cost 1e-5 put
-    # every cell within 0.05 deg of its gait in one fit [11]; the hints stay out of the
-    # standardization pool, where such cheap costs would refuse every rollout near them [9, 10].
+    # the rows -0.16 and -0.12 the defaults with other balancing amplitudes [12], at ten the lean
+    # with larger ones [13] and at four the lean with the higher side's much larger [14];
+    # elsewhere the earlier run's mix, which fell nowhere there. Each omni unit's hint (omniA and
+    # omniB here, omniC and omniD in 6.1) is the cell's gait minus what steps 1-4 give there (the
+    # values: benchmarks/cell_hints.py). Kernels of 0.02 and hints at cost 1e-5 put every cell
+    # within 0.05 deg of its gait in one fit [11]; the hints stay out of the standardization
+    # pool, where such cheap costs would refuse every rollout near them [9, 10].
     units: {omniA: {kernelStdDev: 0.02, hintsInStandardizePool: false},
             omniB: {kernelStdDev: 0.02, hintsInStandardizePool: false}}
     hints:
@@ -126,7 +127,7 @@ steps:
         - {state: {s_frontal: -0.16, s_lateral: -0.16}, parameters: {O_hPitch: 35.15, O_kPitch: 6.39, O_aPitch: 1.15}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.12}, parameters: {O_hPitch: 40.69, O_kPitch: 7.40, O_aPitch: 1.30}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.08}, parameters: {O_hPitch: 38.11, O_kPitch: 7.06, O_aPitch: 0.56}, cost: 1e-05}
-        - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {O_hPitch: 38.11, O_kPitch: 7.06, O_aPitch: 0.56}, cost: 1e-05}
+        - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {O_hPitch: 0.00, O_kPitch: 0.00, O_aPitch: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {O_hPitch: 0.00, O_kPitch: 0.00, O_aPitch: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.04}, parameters: {O_hPitch: 38.11, O_kPitch: 7.06, O_aPitch: 0.56}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.08}, parameters: {O_hPitch: 38.11, O_kPitch: 7.06, O_aPitch: 0.56}, cost: 1e-05}
@@ -135,9 +136,9 @@ steps:
         - {state: {s_frontal: -0.12, s_lateral: -0.16}, parameters: {O_hPitch: 35.43, O_kPitch: 6.81, O_aPitch: 3.19}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.12}, parameters: {O_hPitch: 37.31, O_kPitch: 7.00, O_aPitch: 2.86}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {O_hPitch: 37.73, O_kPitch: 6.36, O_aPitch: 3.61}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {O_hPitch: 37.73, O_kPitch: 6.36, O_aPitch: 3.61}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {O_hPitch: 0.00, O_kPitch: 0.00, O_aPitch: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.00}, parameters: {O_hPitch: 0.00, O_kPitch: 0.00, O_aPitch: 0.00}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {O_hPitch: 37.73, O_kPitch: 6.36, O_aPitch: 3.61}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {O_hPitch: 0.00, O_kPitch: 0.00, O_aPitch: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.08}, parameters: {O_hPitch: 37.73, O_kPitch: 6.36, O_aPitch: 3.61}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.12}, parameters: {O_hPitch: 37.73, O_kPitch: 6.36, O_aPitch: 3.61}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.16}, parameters: {O_hPitch: 35.52, O_kPitch: 6.62, O_aPitch: 3.38}, cost: 1e-05}
@@ -208,7 +209,7 @@ steps:
         - {state: {s_frontal: -0.16, s_lateral: -0.16}, parameters: {A_flexHip: 0.20, A_flexKnee: -0.49}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.12}, parameters: {A_flexHip: 0.16, A_flexKnee: -0.39}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.08}, parameters: {A_flexHip: -0.93, A_flexKnee: 1.39}, cost: 1e-05}
-        - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {A_flexHip: -0.93, A_flexKnee: 1.39}, cost: 1e-05}
+        - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {A_flexHip: 0.00, A_flexKnee: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {A_flexHip: 0.00, A_flexKnee: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.04}, parameters: {A_flexHip: -0.93, A_flexKnee: 1.39}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.08}, parameters: {A_flexHip: -0.93, A_flexKnee: 1.39}, cost: 1e-05}
@@ -217,9 +218,9 @@ steps:
         - {state: {s_frontal: -0.12, s_lateral: -0.16}, parameters: {A_flexHip: 0.10, A_flexKnee: -0.87}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.12}, parameters: {A_flexHip: 0.04, A_flexKnee: -0.72}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {A_flexHip: -1.18, A_flexKnee: 1.15}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {A_flexHip: -1.18, A_flexKnee: 1.15}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {A_flexHip: 0.00, A_flexKnee: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.00}, parameters: {A_flexHip: 0.00, A_flexKnee: 0.00}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {A_flexHip: -1.18, A_flexKnee: 1.15}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {A_flexHip: 0.00, A_flexKnee: 0.00}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.08}, parameters: {A_flexHip: -1.18, A_flexKnee: 1.15}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.12}, parameters: {A_flexHip: -1.18, A_flexKnee: 1.15}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.16}, parameters: {A_flexHip: -0.88, A_flexKnee: -0.45}, cost: 1e-05}
@@ -308,7 +309,7 @@ steps:
         - {state: {s_frontal: -0.16, s_lateral: -0.16}, parameters: {C_left_hPitch: -0.04, C_left_kPitch: 0.82, C_right_hPitch: -0.12, C_right_kPitch: -0.35, O_aRoll: -0.25}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.12}, parameters: {C_left_hPitch: -0.26, C_left_kPitch: 1.01, C_right_hPitch: -0.33, C_right_kPitch: -0.11, O_aRoll: -0.29}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.08}, parameters: {C_left_hPitch: 0.40, C_left_kPitch: 1.72, C_right_hPitch: -0.01, C_right_kPitch: 0.38, O_aRoll: -1.10}, cost: 1e-05}
-        - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {C_left_hPitch: 0.66, C_left_kPitch: 0.37, C_right_hPitch: -0.23, C_right_kPitch: 0.27, O_aRoll: -1.34}, cost: 1e-05}
+        - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {C_left_hPitch: 0.00, C_left_kPitch: 0.00, C_right_hPitch: 0.00, C_right_kPitch: 0.00, O_aRoll: -1.34}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {C_left_hPitch: 0.00, C_left_kPitch: 0.00, C_right_hPitch: 0.00, C_right_kPitch: 0.00, O_aRoll: -1.59}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.04}, parameters: {C_left_hPitch: 1.14, C_left_kPitch: -0.56, C_right_hPitch: -0.02, C_right_kPitch: 0.43, O_aRoll: -1.62}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.08}, parameters: {C_left_hPitch: 1.64, C_left_kPitch: 0.08, C_right_hPitch: 0.52, C_right_kPitch: 1.11, O_aRoll: -1.37}, cost: 1e-05}
@@ -317,9 +318,9 @@ steps:
         - {state: {s_frontal: -0.12, s_lateral: -0.16}, parameters: {C_left_hPitch: 0.04, C_left_kPitch: 0.76, C_right_hPitch: -0.32, C_right_kPitch: -0.41, O_aRoll: -0.43}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.12}, parameters: {C_left_hPitch: -0.15, C_left_kPitch: 0.81, C_right_hPitch: -0.58, C_right_kPitch: -0.03, O_aRoll: -0.48}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {C_left_hPitch: 0.40, C_left_kPitch: 1.72, C_right_hPitch: -0.01, C_right_kPitch: 0.38, O_aRoll: -1.10}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {C_left_hPitch: 0.66, C_left_kPitch: 0.37, C_right_hPitch: -0.23, C_right_kPitch: 0.27, O_aRoll: -1.34}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {C_left_hPitch: 0.00, C_left_kPitch: 0.00, C_right_hPitch: 0.00, C_right_kPitch: 0.00, O_aRoll: -1.34}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.00}, parameters: {C_left_hPitch: 0.00, C_left_kPitch: 0.00, C_right_hPitch: 0.00, C_right_kPitch: 0.00, O_aRoll: 0.00}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {C_left_hPitch: 1.14, C_left_kPitch: -0.56, C_right_hPitch: -0.02, C_right_kPitch: 0.43, O_aRoll: -1.62}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {C_left_hPitch: 0.00, C_left_kPitch: 0.00, C_right_hPitch: 0.00, C_right_kPitch: 0.00, O_aRoll: -1.62}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.08}, parameters: {C_left_hPitch: 1.64, C_left_kPitch: 0.08, C_right_hPitch: 0.52, C_right_kPitch: 1.11, O_aRoll: -1.37}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.12}, parameters: {C_left_hPitch: 2.16, C_left_kPitch: 0.71, C_right_hPitch: 0.94, C_right_kPitch: 1.49, O_aRoll: -1.06}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.16}, parameters: {C_left_hPitch: 0.07, C_left_kPitch: 0.38, C_right_hPitch: 0.03, C_right_kPitch: -0.59, O_aRoll: -0.44}, cost: 1e-05}
@@ -390,7 +391,7 @@ steps:
         - {state: {s_frontal: -0.16, s_lateral: -0.16}, parameters: {A_balancingLeft: -0.35, A_balancingRight: 0.21}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.12}, parameters: {A_balancingLeft: -0.58, A_balancingRight: 0.19}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: -0.08}, parameters: {A_balancingLeft: -0.91, A_balancingRight: -0.53}, cost: 1e-05}
-        - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {A_balancingLeft: -1.71, A_balancingRight: 3.39}, cost: 1e-05}
+        - {state: {s_frontal: -0.16, s_lateral: -0.04}, parameters: {A_balancingLeft: 0.29, A_balancingRight: 21.39}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.00}, parameters: {A_balancingLeft: 11.42, A_balancingRight: 9.23}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.04}, parameters: {A_balancingLeft: -2.54, A_balancingRight: -0.53}, cost: 1e-05}
         - {state: {s_frontal: -0.16, s_lateral: +0.08}, parameters: {A_balancingLeft: -5.61, A_balancingRight: 4.00}, cost: 1e-05}
@@ -399,9 +400,9 @@ steps:
         - {state: {s_frontal: -0.12, s_lateral: -0.16}, parameters: {A_balancingLeft: -0.50, A_balancingRight: 0.22}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.12}, parameters: {A_balancingLeft: -0.85, A_balancingRight: 0.19}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: -0.08}, parameters: {A_balancingLeft: -0.91, A_balancingRight: 3.47}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {A_balancingLeft: 2.29, A_balancingRight: -0.61}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: -0.04}, parameters: {A_balancingLeft: 0.29, A_balancingRight: 17.39}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.00}, parameters: {A_balancingLeft: 0.00, A_balancingRight: 0.00}, cost: 1e-05}
-        - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {A_balancingLeft: -6.54, A_balancingRight: 3.47}, cost: 1e-05}
+        - {state: {s_frontal: -0.12, s_lateral: +0.04}, parameters: {A_balancingLeft: 11.46, A_balancingRight: 5.47}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.08}, parameters: {A_balancingLeft: -1.61, A_balancingRight: 4.00}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.12}, parameters: {A_balancingLeft: -0.68, A_balancingRight: 0.24}, cost: 1e-05}
         - {state: {s_frontal: -0.12, s_lateral: +0.16}, parameters: {A_balancingLeft: -0.85, A_balancingRight: 0.16}, cost: 1e-05}
