@@ -44,6 +44,7 @@ def test_the_shipped_policy_was_learned_by_the_shipped_quick_structure():
 
 @pytest.mark.parametrize("policy_path, structure_path", [
     ("learning_structures/policies/darwin_slopes_quick.npz", "learning_structures/darwin_slopes_quick.yaml"),
+    ("benchmarks/darwin_pilots/quick_lean.npz", "benchmarks/darwin_pilots/quick_lean.yaml"),
     ("benchmarks/darwin_pilots/quick_bal.npz", "benchmarks/darwin_pilots/quick_bal.yaml"),
     ("benchmarks/darwin_pilots/quick_cells.npz", "benchmarks/darwin_pilots/quick_cells.yaml"),
     ("benchmarks/darwin_pilots/quick_hinted.npz", "benchmarks/darwin_pilots/quick_hinted.yaml"),
