@@ -148,18 +148,18 @@
     </body>
   </worldbody>
   <actuator>
-    <velocity name="r_hip_yaw" joint="r_hip_yaw" kv="30" forcerange="-2.5 2.5"/>
-    <velocity name="r_hip_roll" joint="r_hip_roll" kv="30" forcerange="-2.5 2.5"/>
-    <velocity name="r_hip_pitch" joint="r_hip_pitch" kv="30" forcerange="-2.5 2.5"/>
-    <velocity name="r_knee" joint="r_knee" kv="30" forcerange="-2.5 2.5"/>
-    <velocity name="r_ankle_pitch" joint="r_ankle_pitch" kv="30" forcerange="-2.5 2.5"/>
-    <velocity name="r_ankle_roll" joint="r_ankle_roll" kv="30" forcerange="-2.5 2.5"/>
-    <velocity name="l_hip_yaw" joint="l_hip_yaw" kv="30" forcerange="-2.5 2.5"/>
-    <velocity name="l_hip_roll" joint="l_hip_roll" kv="30" forcerange="-2.5 2.5"/>
-    <velocity name="l_hip_pitch" joint="l_hip_pitch" kv="30" forcerange="-2.5 2.5"/>
-    <velocity name="l_knee" joint="l_knee" kv="30" forcerange="-2.5 2.5"/>
-    <velocity name="l_ankle_pitch" joint="l_ankle_pitch" kv="30" forcerange="-2.5 2.5"/>
-    <velocity name="l_ankle_roll" joint="l_ankle_roll" kv="30" forcerange="-2.5 2.5"/>
+    <velocity name="r_hip_yaw" joint="r_hip_yaw" kv="15" forcerange="-2.5 2.5"/>
+    <velocity name="r_hip_roll" joint="r_hip_roll" kv="15" forcerange="-2.5 2.5"/>
+    <velocity name="r_hip_pitch" joint="r_hip_pitch" kv="15" forcerange="-2.5 2.5"/>
+    <velocity name="r_knee" joint="r_knee" kv="15" forcerange="-2.5 2.5"/>
+    <velocity name="r_ankle_pitch" joint="r_ankle_pitch" kv="15" forcerange="-2.5 2.5"/>
+    <velocity name="r_ankle_roll" joint="r_ankle_roll" kv="15" forcerange="-2.5 2.5"/>
+    <velocity name="l_hip_yaw" joint="l_hip_yaw" kv="15" forcerange="-2.5 2.5"/>
+    <velocity name="l_hip_roll" joint="l_hip_roll" kv="15" forcerange="-2.5 2.5"/>
+    <velocity name="l_hip_pitch" joint="l_hip_pitch" kv="15" forcerange="-2.5 2.5"/>
+    <velocity name="l_knee" joint="l_knee" kv="15" forcerange="-2.5 2.5"/>
+    <velocity name="l_ankle_pitch" joint="l_ankle_pitch" kv="15" forcerange="-2.5 2.5"/>
+    <velocity name="l_ankle_roll" joint="l_ankle_roll" kv="15" forcerange="-2.5 2.5"/>
   </actuator>
   <sensor>
     <touch name="l_pad_front_left" site="l_pad_front_left"/>

@@ -33,7 +33,7 @@ from scipy.spatial.transform import Rotation
 # error (integrated implicitly, so stiff is stable). 30 walks flat ground as far as PyBullet
 # (6.13 m in 100 s against 6.17 m); 10 passed the checks with 5.49 m, 3 walked 2.96 m and fell
 # on −0.02 uphill, 100 fell on three of the four gentle slopes.
-VELOCITY_GAIN = 30.0
+VELOCITY_GAIN = 15.0
 # Joint armature (kg·m²): the servo's rotor inertia seen through its 193:1 gear (an assumption:
 # 0.01 is a rotor of 2.7e-7 kg·m², small coreless-motor class). Without it the light links
 # chattered on their contacts and the robot fell at 1.24 s in every check; 0.005 fell on the

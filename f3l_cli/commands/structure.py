@@ -151,11 +151,16 @@ def evaluate(source: Path = typer.Argument(..., help="A run directory, a policy 
                                                 help="Report folder (default RUN/reports/NAME, or reports/POLICY)."),
              repeats: int = typer.Option(1, "--repeats", min=1, help="Episodes per cell, each with its own noise "
                                          "(tasks that take rng); the report gives their mean and spread."),
+             random: Optional[int] = typer.Option(None, "--random", metavar="N",
+                                                  help="Instead of the grid, N held-out states drawn uniformly in "
+                                                       "its box (fall rates with 95 % intervals, a scatter plot)."),
+             seed: Optional[int] = typer.Option(None, "--seed", help="The held-out states' seed (with --random; "
+                                                "default 2027; never the training seed)."),
              ) -> None:
-    """The policy's cost on a grid beside the task's defaults: PNG, HTML, CSV, JSON, table, curves."""
+    """The policy's cost on a grid (or held-out random states) beside the task's defaults: PNG, HTML, CSV, JSON."""
     from f3l_cli.reports.evaluate import evaluate as evaluate_policy
     folder = evaluate_policy(source, step=step, grid=grid, options=option, json_path=json_path, workers=workers,
-                             out=out, repeats=repeats)
+                             out=out, repeats=repeats, random=random, seed=seed)
     typer.echo(str(folder))
 
 

@@ -102,6 +102,14 @@ def _policy_targets(path: Path, s_frontal: float, s_lateral: float, explicit: di
     return at(s_frontal, s_lateral), (at if adapt else None)
 
 
+def _policy_engine(path: Path) -> str:
+    """The physics engine a policy learned on (its task's ``engine`` option; PyBullet's before
+    the option existed)."""
+    from f3l_cli.runs.export import open_policy
+
+    return str(open_policy(path).task_options.get("engine", described("engine")[0]))
+
+
 def _real_time(inner, dt: float):
     """An on_step callback that sleeps so the GUI shows the walk at real-time pace."""
     import time
@@ -217,7 +225,8 @@ def walk(
     heading_goal: Optional[str] = typer.Option(None, "--heading-goal",
                                                help="Goal heading in degrees, or a schedule T:DEG,T:DEG,..."),
     pivot: Optional[str] = typer.Option(None, "--pivot", help="X,Y: walk around this point, keeping it on the left (Fig. 5.18)."),
-    engine: str = _option("engine"),
+    engine: Optional[str] = typer.Option(None, "--engine", help="Physics engine: pybullet or mujoco (default: "
+                                         "with --policy, the engine the policy learned on; else pybullet)."),
     physics_hz: float = _option("physics_hz"),
     solver_iterations: int = _option("solver_iterations"),
     full_body: bool = typer.Option(False, "--full-body", help="Servo the arms and head too (20 joints; slower)."),
@@ -237,6 +246,8 @@ def walk(
     from f3l_cli.sim.feedback import FeedbackSwitches
     from f3l_cli.sim.model import URDF_FULL, URDF_RIGID_UPPER
 
+    if engine is None:
+        engine = _policy_engine(policy) if policy is not None else described("engine")[0]
     with named_as(FLAGS):  # the settings' checks, before anything else
         config = episode.EpisodeConfig(
             s_frontal=s_frontal, s_lateral=s_lateral, fade_s=fade, hold_s=hold, duration_s=duration,

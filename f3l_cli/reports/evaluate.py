@@ -38,6 +38,7 @@ from f3l_cli.execution.executor import make_executor
 from f3l_cli.f3l.compiler import MAX_GRID_CELLS, grid_axis
 from f3l_cli.f3l.policy import Policy
 from f3l_cli.f3l.step import EVALUATION_STREAM, TaskFrame, task_seed
+from f3l_cli.reports import held_out
 from f3l_cli.runs.export import open_policy
 from f3l_cli.runs.progress import EpisodeProgress
 from f3l_cli.runs.rundir import swap_in, utc_now, write_json
@@ -106,11 +107,14 @@ def parse_options(items: list[str]) -> dict:
     return out
 
 
-def default_folder(path: Path, step: str | None) -> Path:
-    """RUN/reports/final (or step-ID) for a run directory, reports/STEM for a policy file; if
-    that folder holds an earlier report, the first free NAME-2, NAME-3, ..."""
+def default_folder(path: Path, step: str | None, kind: str | None = None) -> Path:
+    """RUN/reports/final (or step-ID) for a run directory, reports/STEM for a policy file, each
+    with ``-KIND`` after it for a held-out set; if that folder holds an earlier report, the first
+    free NAME-2, NAME-3, ..."""
     base = Path("reports") / path.stem if path.is_file() else \
         path / "reports" / ("final" if step is None else f"step-{step}")
+    if kind:
+        base = base.with_name(f"{base.name}-{kind}")
     folder, k = base, 1
     while folder.exists():
         k += 1
@@ -127,26 +131,39 @@ def cell_seed(root: int, state: np.ndarray, repeat: int) -> tuple[int, ...]:
 
 def evaluate(path: str | Path, *, step: str | None = None, grid: list[str] = (), options: list[str] = (),
              json_path: Path | None = None, workers: int = 1, out: Path | None = None, show: bool = True,
-             repeats: int = 1, progress: bool | None = None) -> Path:
+             repeats: int = 1, progress: bool | None = None, random: int | None = None,
+             seed: int | None = None) -> Path:
+    """Evaluate on the grid, or with ``random`` N on N held-out states drawn with ``seed`` inside
+    the grid's box (`held_out`); the report folder is returned."""
     if repeats < 1:
         raise StructureError(f"--repeats must be at least 1, got {repeats}")
+    if seed is not None and random is None:
+        raise StructureError("--seed draws the held-out states of --random N: give --random too")
     path = resolve_policy(Path(path))  # a shipped policy's name: its report goes to reports/NAME here
     policy = open_policy(path, step)
-    axes = parse_grid(policy, list(grid), repeats)
-    folder = Path(out) if out else default_folder(Path(path), step)
+    axes = parse_grid(policy, list(grid), 1 if random is not None else repeats)
+    root = int(policy.source.get("seed") or 0)
+    if random is None:
+        states = np.array(list(itertools.product(*axes)), dtype=float)
+        noise_root = root
+    else:
+        noise_root = held_out.DEFAULT_SEED if seed is None else seed
+        states = held_out.draw_states(axes, random, noise_root, policy.source.get("seed"))
+        if random * repeats > MAX_GRID_CELLS:
+            raise StructureError(f"--random {random} x --repeats {repeats} = {random * repeats} episodes of the "
+                                 f"policy; one evaluation runs at most {MAX_GRID_CELLS}")
+    folder = Path(out) if out else default_folder(Path(path), step, "random" if random is not None else None)
     _check_folder(folder)
     task_options = {**policy.task_options, **policy.source.get("evaluation", {}).get("options", {}),
                     **parse_options(list(options))}
     ref = TaskRef(policy.performer, task_options, tuple(policy.source.get("search_path", ())))
-    states = np.array(list(itertools.product(*axes)), dtype=float)
     frame = TaskFrame(policy)
     offsets = policy.offsets(states)
-    root = int(policy.source.get("seed") or 0)
     executor = make_executor(ref, workers)
     units = _units(policy.performer)
     try:
         # per repeat: the policy on every cell, then the defaults on every cell, with the same seeds
-        seeds = [cell_seed(root, s, r) for r in range(repeats) for _ in (0, 1) for s in states]
+        seeds = [cell_seed(noise_root, s, r) for r in range(repeats) for _ in (0, 1) for s in states]
         jobs = (frame.jobs(states, offsets) + frame.jobs(states, np.zeros_like(offsets))) * repeats
         outcomes = _run(executor, list(jobs), seeds, progress)
     except KeyboardInterrupt:
@@ -175,8 +192,13 @@ def evaluate(path: str | Path, *, step: str | None = None, grid: list[str] = (),
                                                                      "options": task_options},
         "structure": policy.source.get("structure_name"), "seed": policy.source.get("seed"),
         "overrides": policy.source.get("overrides", []), "evaluated": utc_now(),
-        "grid": {name: [float(a[0]), float(a[-1]), len(a)] for name, a in zip(policy.states, axes)},
         "units": units, "cells": cells, "curves": policy.source.get("curves", {})})
+    box = {name: [float(a[0]), float(a[-1])] for name, a in zip(policy.states, axes)}
+    if random is None:
+        report["grid"] = {name: [float(a[0]), float(a[-1]), len(a)] for name, a in zip(policy.states, axes)}
+    else:
+        report["random"] = {"states": random, "seed": noise_root, "box": box}
+        report["held_out"] = held_out.statistics(cells, repeats, TOLERANCE)
     _write(folder, report, policy, axes, repeats)
     if json_path:
         Path(json_path).parent.mkdir(parents=True, exist_ok=True)
@@ -215,7 +237,8 @@ def _run(executor, jobs: list, seeds: list, progress: bool | None) -> list:
         return [f.result() for f in futures]
 
 
-REPORT_FILES = frozenset({"grid.json", "grid.csv", "heatmap.png", "curves.png", "report.html"})
+REPORT_FILES = frozenset({"grid.json", "grid.csv", "heatmap.png", "curves.png", "report.html",
+                          "random.json", "random.csv", "scatter.png"})
 
 
 def _check_folder(folder: Path) -> None:
@@ -232,16 +255,20 @@ def _write(folder: Path, report: dict, policy: Policy, axes: list, repeats: int)
     folder = folder.resolve()
     tmp = folder.with_name(folder.name + ".tmp")
     shutil.rmtree(tmp, ignore_errors=True)
+    name, figure = ("random", "scatter.png") if "random" in report else ("grid", "heatmap.png")
     try:
         tmp.mkdir(parents=True)
-        write_json(tmp / "grid.json", report)
-        _csv(tmp / "grid.csv", report["cells"], policy.states, repeats)
+        write_json(tmp / f"{name}.json", report)
+        _csv(tmp / f"{name}.csv", report["cells"], policy.states, repeats)
         varying = [i for i, a in enumerate(axes) if len(a) > 1]
-        plots.grid_figure(tmp / "heatmap.png", policy.states, axes, varying, report["cells"], units=report["units"])
+        if "random" in report:
+            plots.scatter_figure(tmp / figure, policy.states, varying, report["cells"], units=report["units"])
+        else:
+            plots.grid_figure(tmp / figure, policy.states, axes, varying, report["cells"], units=report["units"])
         after = {sid: s.get("after", []) for sid, s in policy.source.get("resolved", {}).get("steps", {}).items()}
         plots.curve_figure(tmp / "curves.png", report["curves"], policy.source.get("test_ranges"), after=after,
                            states=policy.states, units=report["units"])
-        plots.html_report(tmp / "report.html", report, [tmp / "heatmap.png", tmp / "curves.png"])
+        plots.html_report(tmp / "report.html", report, [tmp / figure, tmp / "curves.png"])
         if folder.exists():
             log.info("replacing the report in %s", folder)
         swap_in(tmp, folder)
@@ -354,3 +381,5 @@ def table(report: dict, states: tuple[str, ...]) -> None:
         line += f"; falls {report['falls']} vs {report['default_falls']} (F)"
     line += f"; {report['cells_worse']} cells worse and {report['cells_better']} better by > {report['tolerance']}"
     console.print(line)
+    if "held_out" in report:
+        console.print(held_out.line(report))

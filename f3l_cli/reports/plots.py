@@ -11,7 +11,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.colors import LogNorm  # noqa: E402
+from matplotlib.colors import LogNorm, SymLogNorm  # noqa: E402
 
 
 def _values(cells, key):
@@ -84,6 +84,47 @@ def grid_figure(path: Path, states: tuple[str, ...], axes, varying: list[int], c
         ax.set_yscale("log")
         ax.legend()
         ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def scatter_figure(path: Path, states: tuple[str, ...], varying: list[int], cells: list[dict], *,
+                   units: dict | None = None) -> None:
+    """A held-out set: the states coloured by policy − defaults (green: lower; x: the policy fell
+    in some repeat), and the policy's cost against the defaults' state by state (log-log; below
+    the diagonal is better)."""
+    cost, base = _values(cells, "cost"), _values(cells, "default_cost")
+    fell = np.array([bool(c.get("fell")) for c in cells])
+    base_fell = np.array([bool(c.get("default_fell")) for c in cells])
+    xy = np.array([list(c["state"].values()) for c in cells], dtype=float)
+    fig, ax = plt.subplots(1, 2, figsize=(12, 5))
+    d = cost - base
+    lim = float(np.nanmax(np.abs(d))) if np.isfinite(d).any() else 1.0
+    i = varying[0] if varying else 0
+    j = varying[1] if len(varying) > 1 else None
+    y = xy[:, j] if j is not None else np.zeros(len(cells))
+    norm = SymLogNorm(linthresh=0.05, vmin=-max(lim, 0.05), vmax=max(lim, 0.05))
+    sc = ax[0].scatter(xy[:, i], y, c=d, cmap="RdYlGn_r", norm=norm, s=60, edgecolors="k", linewidths=0.4)
+    ax[0].scatter(xy[fell, i], y[fell], marker="x", c="k", s=90, label="the policy fell (some repeat)")
+    fig.colorbar(sc, ax=ax[0], label="policy cost − defaults' cost (symmetric log, linear within ±0.05)")
+    ax[0].set(xlabel=label(states[i], units), ylabel=label(states[j], units) if j is not None else "",
+              title="held-out states: policy − defaults")
+    if fell.any():
+        ax[0].legend(loc="best", fontsize=8)
+    ok = np.isfinite(cost) & np.isfinite(base) & (cost > 0) & (base > 0)
+    for mask, mark, text in ((ok & ~fell & ~base_fell, "o", "neither fell"), (ok & base_fell & ~fell, "s", "defaults fell"),
+                             (ok & fell, "x", "policy fell")):
+        if mask.any():
+            ax[1].scatter(base[mask], cost[mask], marker=mark, label=text)
+    if ok.any():
+        lo, hi = float(min(base[ok].min(), cost[ok].min())), float(max(base[ok].max(), cost[ok].max()))
+        ax[1].plot([lo, hi], [lo, hi], "k--", lw=0.8)
+        ax[1].set_xscale("log")
+        ax[1].set_yscale("log")
+    ax[1].set(xlabel="defaults' cost (log)", ylabel="policy cost (log)", title="state by state (below the line: better)")
+    ax[1].legend(fontsize=8)
+    ax[1].grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -182,12 +223,16 @@ def html_report(path: Path, report: dict, images: list[Path]) -> None:
     context = "".join(f"<tr><th align=left>{html.escape(k)}</th><td>{html.escape(str(v))}</td></tr>" for k, v in (
         ("source", report.get("source")), ("structure", report.get("structure")), ("seed", report.get("seed")),
         ("overrides", " ".join(report.get("overrides") or []) or "none"), ("task", report.get("task")),
-        ("grid", report.get("grid")), ("evaluated", report.get("evaluated"))))
+        ("grid" if "grid" in report else "held-out set", report.get("grid", report.get("random"))),
+        ("evaluated", report.get("evaluated"))))
     summary = (f"mean cost <b>{fmt(report['mean_cost'])}</b> vs the defaults' <b>{fmt(report['default_mean_cost'])}</b>"
                f" (ratio {fmt(report['ratio'])}); {report['cells_worse']} cells worse, {report['cells_better']} "
                f"better by more than {report['tolerance']}; failed cells {report['failed_cells']}")
     if falls:
         summary += f"; falls {report['falls']} vs {report['default_falls']} (F)"
+    if "held_out" in report:
+        from f3l_cli.reports.held_out import line
+        summary += f"</p><p>{html.escape(line(report))}"
     body = (f"<h1>f3l evaluation: {html.escape(report['policy'])} policy</h1>"
             f"<table>{context}</table><p>primitives: {html.escape(', '.join(report['primitives']))}</p>"
             f"<p>{summary}</p>{imgs}"
