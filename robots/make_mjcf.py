@@ -28,11 +28,13 @@ from scipy.spatial.transform import Rotation
 
 # Each setting below was varied alone on the committed model, against the walking checks
 # (benchmarks/darwin_checks.py --engine mujoco; docs/darwin.md has the table).
-# Velocity servo gain (N·m per rad/s): PyBullet's VELOCITY_CONTROL reaches its target velocity
-# within one step unless the torque limit binds; at 30 the 2.5 N·m limit binds from a 0.08 rad/s
-# error (integrated implicitly, so stiff is stable). 30 walks flat ground as far as PyBullet
-# (6.13 m in 100 s against 6.17 m); 10 passed the checks with 5.49 m, 3 walked 2.96 m and fell
-# on −0.02 uphill, 100 fell on three of the four gentle slopes.
+# Velocity servo gain (N·m per rad/s): the torque the servo applies per rad/s of velocity error,
+# up to the 2.5 N·m limit (integrated implicitly, so stiff is stable). Every walking check passes
+# from 10 to 30, but with 0.5° of servo noise (0.035 rad/s of velocity target per control step,
+# so kv × 0.035 N·m of torque jitter) the gait falls on flat ground in 6 of 6 50 s walks at 30
+# and 9 of 10 at 25, in none of 10 at 20 and of 6 at 15 and 10; at 0.74° 15 still walks 6 of 6,
+# 20 falls in 6. 15 keeps that margin and walks flat ground 5.85 m in 100 s (30: 6.13 m, PyBullet
+# 6.17 m); 3 walked 2.96 m and fell on −0.02 uphill, 100 fell on three of the gentle slopes.
 VELOCITY_GAIN = 15.0
 # Joint armature (kg·m²): the servo's rotor inertia seen through its 193:1 gear (an assumption:
 # 0.01 is a rotor of 2.7e-7 kg·m², small coreless-motor class). Without it the light links
