@@ -225,8 +225,8 @@ def walk(
     heading_goal: Optional[str] = typer.Option(None, "--heading-goal",
                                                help="Goal heading in degrees, or a schedule T:DEG,T:DEG,..."),
     pivot: Optional[str] = typer.Option(None, "--pivot", help="X,Y: walk around this point, keeping it on the left (Fig. 5.18)."),
-    engine: Optional[str] = typer.Option(None, "--engine", help="Physics engine: pybullet or mujoco (default: "
-                                         "with --policy, the engine the policy learned on; else pybullet)."),
+    engine: Optional[str] = typer.Option(None, FLAGS["engine"], help=f"{described('engine')[1]} Default: with "
+                                         f"--policy, the engine it learned on; else {described('engine')[0]}."),
     physics_hz: float = _option("physics_hz"),
     solver_iterations: int = _option("solver_iterations"),
     full_body: bool = typer.Option(False, "--full-body", help="Servo the arms and head too (20 joints; slower)."),

@@ -101,6 +101,9 @@ def test_walk_takes_its_options_defaults_and_help_from_the_settings():
         if setting == "params":  # NAME=VALUE items, not the mapping
             continue
         default, help_text = described(setting)
+        if setting == "engine":  # unset, it is the policy's engine (else the setting's default)
+            assert options[flag][0] is None and f"else {default}" in options[flag][1]
+            default = None
         assert options[flag][0] == default and options[flag][1].startswith(help_text), flag
 
 
@@ -108,7 +111,7 @@ def test_walk_keeps_every_option_name_and_default():
     assert {flag: default for flag, (default, _) in _walk_options().items()} == {
         "--s-frontal": 0.0, "--s-lateral": 0.0, "--duration": None, "--fade": 67.0, "--hold": 33.0, "--param": [],
         "--policy": None, "--adapt": None, "--compare": False, "--no-direction-feedback": False,
-        "--no-ankle-feedback": False, "--heading-goal": None, "--pivot": None, "--engine": "pybullet",
+        "--no-ankle-feedback": False, "--heading-goal": None, "--pivot": None, "--engine": None,
         "--physics-hz": 500.0, "--solver-iterations": 50, "--full-body": False, "--servo-noise": 0.0,
         "--imu-noise": 0.0, "--noise-seed": 0, "--gui": False, "--record": None, "--plot": None, "--json": None}
 
