@@ -1,6 +1,6 @@
 # The thesis' learning structure for DARwIn-OP walking on slopes (section 5.3.5, Figs. 5.9-5.12),
-# learned by itself on MuJoCo: no hints, every search inside the run, training under servo and
-# IMU noise. About 2 hours with --workers 2 on this project's 2-core machine:
+# learned by itself on MuJoCo: no hints from outside, every search inside the run, training
+# under servo and IMU noise. About 1 h 30 min with --workers 2 on this project's 2-core machine:
 #
 #   f3l run learning_structures/darwin_slopes_mujoco.yaml --workers 2
 #
@@ -9,8 +9,14 @@
 # The same eight primitives and eight steps as darwin_slopes.yaml (partial learning in steps 2
 # and 4, mutual learning in 5.x and 6.x, 5.2 and 6.2 learning from 5.1's and 6.1's baselines).
 # What differs from the thesis, and why (docs/darwin_learning.md, "Learning by itself"):
-# - MuJoCo (5.5x PyBullet's speed): about 13,000 rollouts of 50 s fit the time; its defaults fall
-#   straight uphill from -0.04 rad, so the learning has the thesis' room to show.
+# - steps 1-4, 5.1 and 6.1 start with a search (`search:`): moves drawn uniformly in +-spread
+#   degrees, each walked across a grid of the step's own training states beside the current mix;
+#   each point's best, rechecked, becomes a hint (the thesis' learning with hints, automated);
+#   CrKR++ alone, with these settings and no search, left the uphill line falling after 842
+#   rollouts (benchmarks/darwin_pilots/mujoco_crkr_alone.yaml);
+# - the search's winners are hints at cost 0.002: with lambda 150 a hint moves the mean about
+#   1 / (1 + 150 * 0.002) = 77 % of the way at its state (a measured cost of ~0.3 would move it 2 %);
+# - MuJoCo (5.5x PyBullet's speed); its defaults fall straight uphill from -0.04 rad;
 # - every rollout walks with 0.5 deg of servo and IMU noise (its own stream): a knife-edge gait
 #   that walks only without noise costs what it falls, and loses;
 # - 50 s episodes with the thesis' proportions, the cost normalized to its 100 s scale, a fall
@@ -69,47 +75,71 @@ primitives:
   omniD: {states: [s_frontal, s_lateral], parameters: [A_balancingLeft, A_balancingRight]}
 steps:
   "1":
-    # The whole frontal line, as the thesis (its -0.16 end is the grid's steepest row).
+    # the whole frontal line, as the thesis (its -0.16 end is the grid's steepest row); 9 search
+    # points 0.045 apart (the kernel is 0.05 wide), 40 moves of the three offsets up to 20 deg
     learn: [frontalA]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: 0}
-    settings: {varianceMultiplier: 16, samplesToStop: 1000}
+    settings:
+      varianceMultiplier: 9
+      samplesToStop: 300
+      search: {rollouts: 360, states: 9, spread: 20.0, finalists: 3, recheck: 2, hintCost: 0.002}
   "2":
     after: ["1"]
     learn: [frontalB]
     fixed: [frontalA]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: 0}
-    settings: {varianceMultiplier: 9, samplesToStop: 480}
+    settings:
+      varianceMultiplier: 4
+      samplesToStop: 200
+      search: {rollouts: 270, states: 9, spread: 12.0, finalists: 3, recheck: 2, hintCost: 0.002}
   "3":
     learn: [lateralA]
     ranges: {s_frontal: 0, s_lateral: [-0.18, 0.18]}
-    settings: {varianceMultiplier: 16, samplesToStop: 800}
+    settings:
+      varianceMultiplier: 9
+      samplesToStop: 300
+      search: {rollouts: 360, states: 9, spread: 10.0, finalists: 3, recheck: 2, hintCost: 0.002}
   "4":
     after: ["3"]
     learn: [lateralB]
     fixed: [lateralA]
     ranges: {s_frontal: 0, s_lateral: [-0.18, 0.18]}
-    settings: {varianceMultiplier: 9, samplesToStop: 480}
+    settings:
+      varianceMultiplier: 4
+      samplesToStop: 200
+      search: {rollouts: 270, states: 9, spread: 8.0, finalists: 3, recheck: 2, hintCost: 0.002}
   "5.1":
+    # 5 x 5 search points over the box, 16 moves of the five frontal parameters around the mix
     after: ["2", "4"]
     learn: [omniA, omniB]
     fixed: [frontalA, frontalB, lateralA, lateralB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
-    settings: {varianceMultiplier: 9, kernelStdDev: 0.06, samplesToStop: 1200, testStates: 4}
+    settings:
+      varianceMultiplier: 6
+      kernelStdDev: 0.06
+      samplesToStop: 400
+      testStates: 4
+      search: {rollouts: 400, states: 5, spread: 8.0, finalists: 3, recheck: 2, hintCost: 0.002}
   "5.2":
     after: ["5.1"]
     learn: [omniA, omniB]
     fixed: [frontalA, frontalB, lateralA, lateralB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
-    settings: {varianceMultiplier: 4, kernelStdDev: 0.06, samplesToStop: 640, testStates: 4}
+    settings: {varianceMultiplier: 3, kernelStdDev: 0.06, samplesToStop: 300, testStates: 4}
   "6.1":
     after: ["5.2"]
     learn: [omniC, omniD]
     fixed: [frontalA, frontalB, lateralA, lateralB, omniA, omniB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
-    settings: {varianceMultiplier: 9, kernelStdDev: 0.06, samplesToStop: 1200, testStates: 4}
+    settings:
+      varianceMultiplier: 6
+      kernelStdDev: 0.06
+      samplesToStop: 400
+      testStates: 4
+      search: {rollouts: 400, states: 5, spread: 6.0, finalists: 3, recheck: 2, hintCost: 0.002}
   "6.2":
     after: ["6.1"]
     learn: [omniC, omniD]
     fixed: [frontalA, frontalB, lateralA, lateralB, omniA, omniB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
-    settings: {varianceMultiplier: 4, kernelStdDev: 0.06, samplesToStop: 640, testStates: 4}
+    settings: {varianceMultiplier: 3, kernelStdDev: 0.06, samplesToStop: 300, testStates: 4}

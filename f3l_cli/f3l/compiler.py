@@ -309,6 +309,12 @@ class _Compiler:
         ranges = self._ranges(st.ranges, path + ("ranges",))
         merged = {**self.spec.defaults, **st.settings}
         step_settings = self._step_settings(merged, sid)
+        search = step_settings.search if step_settings is not None else None
+        if search is not None and ranges:
+            points = search.states ** sum(lo != hi for lo, hi in ranges)
+            if search.rollouts <= points:
+                self.p.add(self._place("search", sid), f"rollouts: {search.rollouts} walks only the incumbents of "
+                           f"the {points} search points; give more than {points}, or fewer states")
         learned, fixed = [], []
         for i, name in enumerate(st.learn):
             if name not in signatures:
@@ -454,7 +460,9 @@ class _Compiler:
             return StepSettings.model_validate(values)
         except ValidationError as exc:
             for err in exc.errors():
-                self.p.add(self._place(str(err["loc"][0]), sid), _pydantic_message(err))
+                inner = ".".join(map(str, err["loc"][1:]))  # a key inside a nested setting (search)
+                self.p.add(self._place(str(err["loc"][0]), sid), f"{inner}: {_pydantic_message(err)}" if inner
+                           else _pydantic_message(err))
             return None
 
     def _unit_settings(self, merged: dict, sig: Signature, sid: str, name: str) -> UnitSettings | None:

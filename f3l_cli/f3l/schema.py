@@ -27,6 +27,22 @@ class _Model(BaseModel):
     model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True, strict=True)
 
 
+class SearchSettings(_Model):
+    """A global search before CrKR++ refines (`f3l.search`): the thesis' learning with hints, automated."""
+
+    rollouts: int = Field(ge=2, le=100_000, description="Candidates walked once each at the search points "
+                          "(the first one at each point is the step's current mix itself).")
+    states: int = Field(5, ge=1, le=50, description="Search points per free state variable (a grid over the "
+                        "step's ranges, as the test grid).")
+    spread: float = Field(10.0, gt=0, allow_inf_nan=False, description="Half-width of the uniform draw around "
+                          "the current mix, per parameter of each learned primitive (the parameters' units).")
+    finalists: int = Field(3, ge=1, description="The best candidates of each point that are walked again.")
+    recheck: int = Field(2, ge=0, description="Extra walks of each finalist; the lowest mean cost wins.")
+    hintCost: float | None = Field(None, gt=0, allow_inf_nan=False, description="The cost each winner is "
+                                   "trained with as a hint (default: its mean measured cost). Lower is "
+                                   "trusted more: a hint moves the mean by about 1 / (1 + lambda · cost).")
+
+
 class StepSettings(_Model):
     """How a step runs (not how its units learn)."""
 
@@ -45,14 +61,17 @@ class StepSettings(_Model):
     rolloutTimeout: float | None = Field(None, gt=0, allow_inf_nan=False, description="Seconds a rollout "
                                          "may run; one that runs longer is stopped (its worker "
                                          "replaced) and recorded as failed (default: no limit).")
+    search: SearchSettings | None = Field(None, description="A global search at the step's training states "
+                                          "whose winners become hints before CrKR++ samples (default: none).")
 
     @model_serializer(mode="wrap")
     def _dump(self, handler):
-        # Written only when set: runs started before the setting existed stored their resolved
-        # structure without it, and must still compile to the same one when resumed.
+        # Written only when set: runs started before these settings existed stored their resolved
+        # structure without them, and must still compile to the same one when resumed.
         data = handler(self)
-        if self.rolloutTimeout is None:
-            data.pop("rolloutTimeout", None)
+        for key in ("rolloutTimeout", "search"):
+            if getattr(self, key) is None:
+                data.pop(key, None)
         return data
 
 

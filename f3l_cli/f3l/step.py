@@ -32,14 +32,16 @@ from f3l_cli.f3l.mix import combine_outputs
 from f3l_cli.f3l.operations import new_unit
 from f3l_cli.f3l.plan import LearnStep, Plan
 from f3l_cli.f3l.primitive import Primitive
+from f3l_cli.f3l.search import Search
 from f3l_cli.storage import check_header
 from f3l_cli.tasks.rollout import Outcome
 
 CHECKPOINT_FORMAT = "f3l-step-checkpoint"
 CHECKPOINT_VERSION = 1
 # Streams of the seed tree under each step: states, units, the task's generator per rollout,
-# the task's generator per test-grid point; and, under the pseudo-step "evaluate", grid cells.
-ROLLOUT_STREAM, UNIT_STREAM, TASK_STREAM, TEST_STREAM, EVALUATION_STREAM = 0, 1, 2, 3, 4
+# the task's generator per test-grid point; under the pseudo-step "evaluate", grid cells; the
+# search's candidates.
+ROLLOUT_STREAM, UNIT_STREAM, TASK_STREAM, TEST_STREAM, EVALUATION_STREAM, SEARCH_STREAM = 0, 1, 2, 3, 4, 5
 
 
 def step_key(step_id: str) -> int:
@@ -91,6 +93,7 @@ class Batch:
     jobs: tuple[tuple[tuple, tuple], ...]  # (task-order state, task-order absolute parameters)
     seeds: tuple[tuple[int, ...], ...]  # per job, the task's generator (task_seed)
     test: bool = False
+    search: tuple[int, ...] = ()  # the search's candidate per rollout, for a batch of the search
 
 
 class TaskFrame:
@@ -139,6 +142,13 @@ class RolloutLoop:
         self.test_states = test_grid(plan, step, self.settings.testStates)
         self._state_cols = [[plan.states.index(s) for s in self._signature(u.primitive)[0]] for u in step.learn]
         self._outstanding_rng: list[dict] | None = None
+        self.search: Search | None = None
+        self.searched, self.search_over = 0, True
+        if self.settings.search is not None:
+            self.search = Search(self.settings.search, test_grid(plan, step, self.settings.search.states),
+                                 [len(self._signature(u.primitive)[1]) for u in step.learn],
+                                 lambda k: seed_sequence(plan.seed, step.id, SEARCH_STREAM, k))
+            self.search_over = False
         if restore is None:
             self.units: list = [  # CrKR++ units, or another learner's (``learner:``)
                 new_unit(u, inputs.get(u.primitive) if u.source else None,
@@ -162,7 +172,9 @@ class RolloutLoop:
 
     @property
     def done(self) -> bool:
-        return self.new_samples >= self.settings.samplesToStop or self.rollouts >= self.max_rollouts
+        if self.rollouts >= self.max_rollouts:
+            return True
+        return self.search_over and self.new_samples >= self.settings.samplesToStop
 
     @property
     def test_due(self) -> bool:
@@ -170,11 +182,13 @@ class RolloutLoop:
                                                (self.done and (not self.curve or self.curve[-1].rollouts != self.rollouts)))
 
     # -- ask ---------------------------------------------------------------------------------
-    def _mix(self, states: np.ndarray, residuals: list[np.ndarray] | None) -> np.ndarray:
+    def _mix(self, states: np.ndarray, residuals: list[np.ndarray] | None, around_mean: bool = False) -> np.ndarray:
+        """The combined offsets: each learned unit's deterministic mean (``residuals`` None), its
+        finished rounds plus the drawn residuals, or (``around_mean``) its mean plus moves."""
         outputs, mappings = [], []
         for u, learned, cols in zip(self.units, self.step.learn, self._state_cols):
             s = states[:, cols]
-            out = u.mean(s) if residuals is None else u.accumulated_mean(s)
+            out = u.mean(s) if residuals is None or around_mean else u.accumulated_mean(s)
             outputs.append(out)
             mappings.append(self._signature(learned.primitive)[1])
         if residuals is not None:
@@ -186,6 +200,8 @@ class RolloutLoop:
 
     def ask(self) -> Batch:
         """The next batch of rollouts (call only when not done)."""
+        if not self.search_over:
+            return self._ask_search()
         b = min(self.settings.batchSize, self.max_rollouts - self.rollouts)
         indices = tuple(range(self.rollouts, self.rollouts + b))
         states = np.array([self._draw_state(i) for i in indices])
@@ -194,6 +210,34 @@ class RolloutLoop:
         offsets = self._mix(states, residuals)
         seeds = tuple(task_seed(self.plan.seed, self.step.id, TASK_STREAM, i) for i in indices)
         return Batch(indices, states, tuple(residuals), offsets, self.frame.jobs(states, offsets), seeds)
+
+    def _ask_search(self) -> Batch:
+        """The search's next candidates: as many of the known ones as a batch holds."""
+        search = self.search
+        candidates = search.schedule(self.searched)[: min(self.settings.batchSize, self.max_rollouts - self.rollouts)]
+        indices = tuple(range(self.rollouts, self.rollouts + len(candidates)))
+        states = search.points[[search.point(k) for k in candidates]]
+        moves = [search.residuals(k) for k in candidates]
+        residuals = [np.array([m[u] for m in moves]) for u in range(len(self.units))]
+        offsets = self._mix(states, residuals, around_mean=True)
+        seeds = tuple(task_seed(self.plan.seed, self.step.id, TASK_STREAM, i) for i in indices)
+        return Batch(indices, states, tuple(residuals), offsets, self.frame.jobs(states, offsets), seeds,
+                     search=tuple(candidates))
+
+    def _end_search(self) -> None:
+        """Each point's winner becomes a hint of every learned unit: the unit's mean there plus
+        the winner's move, at the winner's mean cost (or ``hintCost``)."""
+        search = self.search
+        winners = search.winners()
+        if winners:
+            states = search.points[[search.point(k) for k, _ in winners]]
+            costs = np.array([search.settings.hintCost or cost for _, cost in winners])
+            for i, (u, cols) in enumerate(zip(self.units, self._state_cols)):
+                s = states[:, cols]
+                moves = np.array([search.residuals(k)[i] for k, _ in winners])
+                u.train_hints(s, u.mean(s) + moves, costs)
+        self.start_samples = [u.n_samples for u in self.units]  # samplesToStop counts the sampled rollouts
+        self.search_over = True
 
     def _draw_state(self, index: int) -> np.ndarray:
         rng = np.random.default_rng(seed_sequence(self.plan.seed, self.step.id, ROLLOUT_STREAM, index))
@@ -215,6 +259,8 @@ class RolloutLoop:
     def tell(self, batch: Batch, outcomes: list[Outcome]) -> list[RolloutRecord]:
         """Train on a batch in index order; returns one record per rollout."""
         self._outstanding_rng = None
+        if batch.search:
+            return self._tell_search(batch, outcomes)
         records = []
         for j, (index, outcome) in enumerate(zip(batch.indices, outcomes)):
             error, verdicts = outcome.error, {}
@@ -233,6 +279,23 @@ class RolloutLoop:
                 status = "rejected" if rejected else "accepted"
             records.append(RolloutRecord(index, outcome.cost, error, status, verdicts))
             self.rollouts += 1
+        return records
+
+    def _tell_search(self, batch: Batch, outcomes: list[Outcome]) -> list[RolloutRecord]:
+        records = []
+        for index, candidate, outcome in zip(batch.indices, batch.search, outcomes):
+            error = outcome.error
+            if outcome.cost == 0.0:
+                error = "task returned a cost of 0; CrKR learns only from costs > 0"
+            ok = outcome.cost is not None and outcome.cost != 0.0
+            self.failed += not ok
+            self.search.tell(candidate, outcome.cost if ok else None)
+            records.append(RolloutRecord(index, outcome.cost, error, "searched" if ok else "failed", {}))
+            self.rollouts += 1
+            self.searched += 1
+        total = self.search.total(self.searched)
+        if total is not None and self.searched >= total:
+            self._end_search()
         return records
 
     def check_failures(self, records: list[RolloutRecord]) -> None:
@@ -273,6 +336,8 @@ class RolloutLoop:
         meta = {"format": CHECKPOINT_FORMAT, "version": CHECKPOINT_VERSION, "step": self.step.id,
                 "units": metas, "rollouts": self.rollouts, "failed": self.failed, "rejected": self.rejected,
                 "start_samples": self.start_samples, "curve": self.curve, "next_test": self.next_test}
+        if self.search is not None:
+            meta["search"] = {"costs": self.search.costs, "told": self.searched, "over": self.search_over}
         return arrays, meta
 
     def _restore(self, arrays: dict, meta: dict) -> None:
@@ -285,3 +350,7 @@ class RolloutLoop:
         self.rollouts, self.failed, self.rejected = meta["rollouts"], meta["failed"], meta["rejected"]
         self.start_samples, self.next_test = meta["start_samples"], meta["next_test"]
         self.curve = curve_points(meta["curve"])
+        if self.search is not None:
+            saved = meta["search"]
+            self.search.costs = [[float(c) for c in costs] for costs in saved["costs"]]
+            self.searched, self.search_over = int(saved["told"]), bool(saved["over"])

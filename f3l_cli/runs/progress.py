@@ -37,10 +37,11 @@ def report_every() -> float:
 
 
 def rollouts_left(plan, completed: set, loops: dict) -> float:
-    """Rollouts the run still needs, tests included: per learning step, the samples it lacks
-    times the rollouts it has spent per accepted sample so far (the run's ratio for a step that
-    has not started, or has fewer than 10 samples; 1 before any)."""
-    spent = sum(r.rollouts for r in loops.values())
+    """Rollouts the run still needs, tests and searches included: per learning step, the samples
+    it lacks times the rollouts it has spent per accepted sample so far (the run's ratio for a
+    step that has not started, or has fewer than 10 samples; 1 before any), plus what is left of
+    its search (rechecks counted in full)."""
+    spent = sum(r.rollouts - r.searched for r in loops.values())
     accepted = sum(r.new_samples for r in loops.values())
     overall = spent / accepted if accepted >= 10 else 1.0
     left = 0.0
@@ -49,11 +50,16 @@ def rollouts_left(plan, completed: set, loops: dict) -> float:
             continue
         st = step.settings
         loop = loops.get(step.id)
-        ratio = loop.rollouts / loop.new_samples if loop is not None and loop.new_samples >= 10 else overall
+        searched = loop.searched if loop is not None else 0
+        ratio = (loop.rollouts - searched) / loop.new_samples if loop is not None and loop.new_samples >= 10 \
+            else overall
         need = max(st.samplesToStop - (loop.new_samples if loop is not None else 0), 0)
         rollouts = min(need * ratio, st.maxRollouts or math.inf)
+        free = sum(lo != hi for lo, hi in step.ranges)
+        if st.search is not None:
+            s = st.search
+            rollouts += max(s.rollouts + s.states ** free * s.finalists * s.recheck - searched, 0)
         if st.testEvery:
-            free = sum(lo != hi for lo, hi in step.ranges)
             rollouts += (math.ceil(rollouts / st.testEvery) + 1) * st.testStates ** free
         left += rollouts
     return left

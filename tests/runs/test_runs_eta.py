@@ -23,7 +23,7 @@ steps:
 
 def test_rollouts_left_uses_each_steps_own_acceptance_and_counts_test_points():
     plan = compile_source(load_text(STRUCTURE, "s.yaml"))
-    run1 = SimpleNamespace(rollouts=60, new_samples=40)  # 1.5 rollouts per accepted sample
+    run1 = SimpleNamespace(rollouts=60, new_samples=40, searched=0)  # 1.5 rollouts per accepted sample
     left = rollouts_left(plan, set(), {"1": run1})
     step1 = 60 * 1.5 + (2 + 1) * 3  # 90 rollouts, tests every 50 (2) and the last, 3 states (s_frontal)
     step2 = 200 * 1.5  # not started: the run's ratio; no tests

@@ -1,0 +1,118 @@
+# CrKR++ alone on MuJoCo (no search): darwin_slopes_mujoco.yaml as first committed (35188fa), run
+# 2026-12-19 with --workers 2 and stopped after 24 min: step 1's test cost at s_frontal -0.09 went
+# 8.25 -> 8.19 in 842 rollouts (59 % rejected) and -0.18 kept falling (docs/darwin_learning.md).
+# The thesis' learning structure for DARwIn-OP walking on slopes (section 5.3.5, Figs. 5.9-5.12),
+# learned by itself on MuJoCo: no hints, every search inside the run, training under servo and
+# IMU noise. About 2 hours with --workers 2 on this project's 2-core machine:
+#
+#   f3l run learning_structures/darwin_slopes_mujoco.yaml --workers 2
+#
+#   gamma_walkSlope = (gamma_frontal + (omniA || omniB)) || (gamma_lateral + (omniC || omniD))
+#
+# The same eight primitives and eight steps as darwin_slopes.yaml (partial learning in steps 2
+# and 4, mutual learning in 5.x and 6.x, 5.2 and 6.2 learning from 5.1's and 6.1's baselines).
+# What differs from the thesis, and why (docs/darwin_learning.md, "Learning by itself"):
+# - MuJoCo (5.5x PyBullet's speed): about 13,000 rollouts of 50 s fit the time; its defaults fall
+#   straight uphill from -0.04 rad, so the learning has the thesis' room to show.
+# - every rollout walks with 0.5 deg of servo and IMU noise (its own stream): a knife-edge gait
+#   that walks only without noise costs what it falls, and loses;
+# - 50 s episodes with the thesis' proportions, the cost normalized to its 100 s scale, a fall
+#   adding 2 (doc section "The cost"); judged on the thesis' 67 + 33 s episode;
+# - rounds of 40 and a standardization pool of 30, so that several rounds and the standardization
+#   act within a step (thesis: 900 and 300, for steps 10-20x longer).
+name: darwin-slopes-mujoco
+seed: 1
+task:
+  performer: darwin_slopes
+  options:
+    engine: mujoco
+    fade_s: 33.5
+    hold_s: 16.5
+    normalized_cost: true
+    fall_penalty: 2.0
+    servo_noise: 0.0087  # 0.5 deg (rad, std per servo target per control step)
+    imu_noise: 0.0087    # 0.5 deg on the heading, 0.5 deg/s on its rate
+evaluation:
+  # judged as the thesis does, on its 67 s + 33 s episode; the held-out set is
+  # `f3l evaluate RUN --random 60 --seed 2027 --repeats 3` (the noise above stays on)
+  options: {fade_s: 67, hold_s: 33}
+  grid: {s_frontal: "-0.16:0.16:9", s_lateral: "-0.16:0.16:9"}
+states: [s_frontal, s_lateral]
+parameters: [O_hPitch, O_kPitch, O_aPitch, A_flexHip, A_flexKnee,
+             C_left_hPitch, C_left_kPitch, C_right_hPitch, C_right_kPitch,
+             O_aRoll, A_balancingLeft, A_balancingRight]
+defaults:
+  # Appendix B where the scale allows it: lambda, minimumVariance, kernel, standardization rule.
+  lambda: 150
+  minimumVariance: 0.25
+  kernelMultiplier: 1
+  kernelStdDev: 0.05
+  maxAdmissibleDistanceToUseStandardizePool: 0.4
+  lambdaForStandardizedCosts: 25
+  numberTryoutsConsideredWhenStandardizing: 9
+  maximumCostStandardized: 10
+  # accepts a walk of any quality and a fall late enough (its walk costs < 2); rejects early falls
+  maximumCost: 4.0
+  rolloutsPerRun: 40
+  standardizePoolSize: 30
+  # the thesis' 2.5e-5 scaled by its samples per step (~7200) over ours (~900)
+  agingFactor: 2.0e-4
+  batchSize: 2
+  checkpointEvery: 10
+  testEvery: 120
+  testStates: 5
+primitives:
+  frontalA: {states: [s_frontal], parameters: [O_hPitch, O_kPitch, O_aPitch]}
+  frontalB: {states: [s_frontal], parameters: [A_flexHip, A_flexKnee]}
+  lateralA: {states: [s_lateral], parameters: [C_left_hPitch, C_left_kPitch, C_right_hPitch, C_right_kPitch, O_aRoll]}
+  lateralB: {states: [s_lateral], parameters: [A_balancingLeft, A_balancingRight]}
+  omniA: {states: [s_frontal, s_lateral], parameters: [O_hPitch, O_kPitch, O_aPitch]}
+  omniB: {states: [s_frontal, s_lateral], parameters: [A_flexHip, A_flexKnee]}
+  omniC: {states: [s_frontal, s_lateral], parameters: [C_left_hPitch, C_left_kPitch, C_right_hPitch, C_right_kPitch, O_aRoll]}
+  omniD: {states: [s_frontal, s_lateral], parameters: [A_balancingLeft, A_balancingRight]}
+steps:
+  "1":
+    # The whole frontal line, as the thesis (its -0.16 end is the grid's steepest row).
+    learn: [frontalA]
+    ranges: {s_frontal: [-0.18, 0.18], s_lateral: 0}
+    settings: {varianceMultiplier: 16, samplesToStop: 1000}
+  "2":
+    after: ["1"]
+    learn: [frontalB]
+    fixed: [frontalA]
+    ranges: {s_frontal: [-0.18, 0.18], s_lateral: 0}
+    settings: {varianceMultiplier: 9, samplesToStop: 480}
+  "3":
+    learn: [lateralA]
+    ranges: {s_frontal: 0, s_lateral: [-0.18, 0.18]}
+    settings: {varianceMultiplier: 16, samplesToStop: 800}
+  "4":
+    after: ["3"]
+    learn: [lateralB]
+    fixed: [lateralA]
+    ranges: {s_frontal: 0, s_lateral: [-0.18, 0.18]}
+    settings: {varianceMultiplier: 9, samplesToStop: 480}
+  "5.1":
+    after: ["2", "4"]
+    learn: [omniA, omniB]
+    fixed: [frontalA, frontalB, lateralA, lateralB]
+    ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
+    settings: {varianceMultiplier: 9, kernelStdDev: 0.06, samplesToStop: 1200, testStates: 4}
+  "5.2":
+    after: ["5.1"]
+    learn: [omniA, omniB]
+    fixed: [frontalA, frontalB, lateralA, lateralB]
+    ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
+    settings: {varianceMultiplier: 4, kernelStdDev: 0.06, samplesToStop: 640, testStates: 4}
+  "6.1":
+    after: ["5.2"]
+    learn: [omniC, omniD]
+    fixed: [frontalA, frontalB, lateralA, lateralB, omniA, omniB]
+    ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
+    settings: {varianceMultiplier: 9, kernelStdDev: 0.06, samplesToStop: 1200, testStates: 4}
+  "6.2":
+    after: ["6.1"]
+    learn: [omniC, omniD]
+    fixed: [frontalA, frontalB, lateralA, lateralB, omniA, omniB]
+    ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
+    settings: {varianceMultiplier: 4, kernelStdDev: 0.06, samplesToStop: 640, testStates: 4}

@@ -1,0 +1,82 @@
+"""A learning step's global search before CrKR++ refines: the thesis' learning with hints, automated.
+
+CrKR++ explores a few degrees around its mean; a gait that needs the hip 25° away is never
+drawn (docs/darwin_learning.md). So a step may first walk candidates at a grid of its own
+training states (``search: {rollouts, states, spread, ...}``, `SearchSettings`):
+
+1. at each search point, the step's current mix itself (the incumbent), then mixes whose learned
+   primitives' outputs are moved by draws uniform in ±spread per parameter, each walked once;
+   candidate k walks point k mod P with move number k div P, so every move is walked across the
+   step's states and neighbouring points' winners tend to be one move (the policy between them
+   then blends like gaits, not unlike ones);
+2. the ``finalists`` best of each point are walked ``recheck`` times more (a single noisy walk
+   ranks a lucky knife edge first);
+3. each point's candidate with the lowest mean cost becomes a hint of every learned unit.
+
+Every search rollout is one of the step's rollouts, drawn from the seed tree, recorded,
+counted, checkpointed and replayed on resume like the others; the search's state is the costs
+it has seen (the candidates are drawn again from their seeds).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from f3l_cli.f3l.schema import SearchSettings
+
+
+class Search:
+    """The candidates, their walks and the winners of one step's search."""
+
+    def __init__(self, settings: SearchSettings, points: np.ndarray, dims: list[int],
+                 seed_of: Callable[[int], np.random.SeedSequence], costs: list[list[float]] | None = None):
+        self.settings, self.points, self.dims, self._seed_of = settings, points, dims, seed_of
+        #: every candidate's walked costs (a failed walk leaves none), in candidate order
+        self.costs: list[list[float]] = costs if costs is not None else [[] for _ in range(settings.rollouts)]
+
+    # -- the plan: which candidate each search rollout walks ------------------------------------
+    def point(self, candidate: int) -> int:
+        return candidate % len(self.points)
+
+    def residuals(self, candidate: int) -> list[np.ndarray]:
+        """Each learned unit's move from the current mix: move k div P (zeros, the incumbent, for
+        the first P candidates)."""
+        move = candidate // len(self.points)
+        if move == 0:
+            return [np.zeros(g) for g in self.dims]
+        rng = np.random.default_rng(self._seed_of(move))
+        spread = self.settings.spread
+        return [rng.uniform(-spread, spread, g) for g in self.dims]
+
+    def _ranked(self, point: int) -> list[tuple[float, int]]:
+        """(mean cost, candidate) of the point's candidates that walked, best first."""
+        return sorted((float(np.mean(c)), k) for k, c in enumerate(self.costs) if c and self.point(k) == point)
+
+    def _finalists(self) -> list[int]:
+        s = self.settings
+        best = [k for p in range(len(self.points)) for _, k in self._ranked(p)[: s.finalists]]
+        return [k for k in best for _ in range(s.recheck)]
+
+    def schedule(self, told: int) -> list[int]:
+        """The candidates of the search rollouts from the `told`-th on, as far as they are known:
+        the rechecks are known once every first walk is told."""
+        first = self.settings.rollouts
+        if told < first:
+            return list(range(told, first))
+        return self._finalists()[told - first:]
+
+    def total(self, told: int) -> int | None:
+        """How many rollouts the search takes (None until its first walks are all told)."""
+        first = self.settings.rollouts
+        return None if told < first else first + len(self._finalists())
+
+    # -- results ---------------------------------------------------------------------------------
+    def tell(self, candidate: int, cost: float | None) -> None:
+        if cost is not None:
+            self.costs[candidate].append(float(cost))
+
+    def winners(self) -> list[tuple[int, float]]:
+        """(candidate, mean cost) of each point that had a walk: the lowest mean cost there."""
+        return [(ranked[0][1], ranked[0][0]) for ranked in map(self._ranked, range(len(self.points))) if ranked]

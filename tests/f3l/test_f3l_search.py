@@ -1,0 +1,161 @@
+"""A step's global search (`search:` in a step's settings): candidates at the step's training
+states, walked inside the run; each point's best becomes a hint. Checked against independent
+computations on the synthetic task, and by killing a real `f3l run` in the middle of a search."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from f3l_cli.crkr import CrKRPlusPlus
+from f3l_cli.f3l.compiler import compile_source
+from f3l_cli.f3l.step import RolloutLoop, TaskFrame
+from f3l_cli.f3l.yaml_source import load_text
+from f3l_cli.tasks.synthetic_robot import SyntheticRobot
+
+STRUCTURE = """
+name: search
+seed: 3
+task: {performer: synthetic_robot}
+parameters: [O_hPitch, O_kPitch, O_aPitch, O_aRoll]
+defaults: {lambda: 20, kernelStdDev: 0.08, varianceMultiplier: 4, minimumVariance: 0.01, maximumCost: 100,
+           rolloutsPerRun: 30, standardizePoolSize: 0, agingFactor: 0, checkpointEvery: 7, testEvery: 40,
+           testStates: 3, batchSize: 3}
+primitives:
+  frontal: {states: [s_frontal], parameters: [O_hPitch, O_kPitch, O_aPitch]}
+  lateral: {states: [s_lateral], parameters: [O_aRoll]}
+steps:
+  "1":
+    learn: [frontal, lateral]
+    ranges: {s_frontal: [-0.15, 0.15], s_lateral: [-0.1, 0.1]}
+    settings:
+      samplesToStop: 60
+      search: {rollouts: 64, states: 3, spread: 4.0, finalists: 2, recheck: 2, hintCost: 0.001}
+"""
+
+
+def plan_of(text=STRUCTURE):
+    return compile_source(load_text(text, "search.yaml"))
+
+
+def drive(loop, until_search_over=False):
+    """Ask, walk (the synthetic task's cost) and tell, as the runner does, without tests."""
+    task = SyntheticRobot()
+    told = []
+    while not loop.done and not (until_search_over and loop.search_over):
+        batch = loop.ask()
+        costs = [task.cost(np.array(s), np.array(p)) for s, p in batch.jobs]
+        from f3l_cli.tasks.rollout import Outcome
+        loop.tell(batch, [Outcome(c, None, 0.0) for c in costs])
+        told.append((batch, costs))
+    return told
+
+
+def test_the_search_walks_incumbents_and_draws_then_rechecks_the_finalists():
+    plan = plan_of()
+    step = plan.step("1")
+    loop = RolloutLoop(plan, step, {}, TaskFrame(plan))
+    search = loop.search
+    assert len(search.points) == 9  # 3 x 3 over the two free states
+    told = drive(loop, until_search_over=True)
+    candidates = [k for batch, _ in told for k in batch.search]
+    first, rechecks = candidates[:64], candidates[64:]
+    assert first == list(range(64)) and len(rechecks) == 9 * 2 * 2 and loop.rollouts == 64 + 36
+    for k in range(9):  # each point's incumbent: the mix unmoved
+        assert all(np.all(r == 0) for r in search.residuals(k))
+    moves = np.concatenate([np.concatenate(search.residuals(k)) for k in range(9, 64)])
+    assert np.abs(moves).max() <= 4.0 and np.abs(moves).max() > 3.5
+    for k in (20, 27, 63):  # move k div 9 is walked at every point
+        assert all(np.array_equal(a, b) for a, b in zip(search.residuals(k), search.residuals(9 * (k // 9))))
+    assert not np.array_equal(search.residuals(18)[0], search.residuals(27)[0])
+    # the rechecks are each point's two best first walks, twice each
+    costs = {}
+    for batch, cs in told:
+        for k, c in zip(batch.search, cs):
+            costs.setdefault(k, []).append(c)
+    for p in range(9):
+        mine = sorted((costs[k][0], k) for k in range(64) if k % 9 == p)
+        assert sorted(k for k in rechecks if k % 9 == p) == sorted([mine[0][1], mine[1][1]] * 2)
+    # the winner of each point has the lowest mean over its walks, and beats its incumbent
+    winners = dict((k % 9, (k, c)) for k, c in search.winners())
+    for p in range(9):
+        best = min((np.mean(v), k) for k, v in costs.items() if k % 9 == p)
+        assert winners[p] == (best[1], pytest.approx(best[0]))
+        assert best[0] <= np.mean(costs[p])  # never worse than the incumbent's walks
+    assert sum(k >= 9 for k, _ in winners.values()) >= 5  # most points found a better mix
+
+
+def test_the_winners_become_hints_of_every_learned_unit():
+    plan = plan_of()
+    step = plan.step("1")
+    loop = RolloutLoop(plan, step, {}, TaskFrame(plan))
+    drive(loop, until_search_over=True)
+    search = loop.search
+    winners = search.winners()
+    points = search.points[[k % 9 for k, _ in winners]]
+    for i, (learned, cols) in enumerate(zip(step.learn, ([0], [1]))):
+        fresh = CrKRPlusPlus(learned.settings, seed=0)  # an independent unit told the same hints
+        moves = np.array([search.residuals(k)[i] for k, _ in winners])
+        fresh.train_hints(points[:, cols], moves, np.full(len(winners), 0.001))
+        np.testing.assert_allclose(loop.units[i].mean(points[:, cols]), fresh.mean(points[:, cols]), atol=1e-12)
+    assert loop.new_samples == 0 and not loop.done  # the hints do not count toward samplesToStop
+    drive(loop)
+    assert loop.new_samples >= 60 and loop.done
+
+
+@pytest.mark.parametrize("change, fragment", [
+    ("search: {rollouts: 64, states: 3, spred: 1,", "settings.search: spred: unknown key"),
+    ("search: {rollouts: 9, states: 3,", "search: rollouts: 9 walks only the incumbents of the 9 search points"),
+    ("search: {rollouts: 64, states: 3, spread: -4.0,", "search: spread: "),
+])
+def test_a_search_that_cannot_be_meant_is_refused_by_validate(one_error_line, tmp_path, change, fragment):
+    text = STRUCTURE.replace("search: {rollouts: 64, states: 3, spread: 4.0,", change)
+    assert text != STRUCTURE
+    (tmp_path / "bad.yaml").write_text(text)
+    done = subprocess.run([sys.executable, "-m", "f3l_cli", "validate", tmp_path / "bad.yaml"], capture_output=True,
+                          text=True)
+    one_error_line(done, fragment)
+
+
+ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
+
+
+def f3l(*args):
+    done = subprocess.run([sys.executable, "-m", "f3l_cli", *map(str, args)], capture_output=True, text=True,
+                          env=ENV, timeout=300)
+    assert done.returncode == 0, done.stderr
+    return done
+
+
+def fingerprints(run_dir):
+    info = json.loads(f3l("inspect", run_dir, "--json").stdout)
+    return {name: p["sha256"] for name, p in info["primitives"].items()}, info
+
+
+def test_a_run_killed_in_its_search_resumes_bit_identically(tmp_path):
+    (tmp_path / "s.yaml").write_text(STRUCTURE.replace("samplesToStop: 60", "samplesToStop: 400"))
+    reference = tmp_path / "ref"
+    f3l("run", tmp_path / "s.yaml", "--run-dir", reference)
+    expected, info = fingerprints(reference)
+    from f3l_cli.recording.mcap_io import read_messages
+    statuses = [m["status"] for _, _, m in read_messages(reference / "recording.mcap", ["/f3l/rollout"])]
+    assert statuses[:100].count("searched") == 100 and "searched" not in statuses[100:]
+    run_dir = tmp_path / "run"
+    proc = subprocess.Popen([sys.executable, "-m", "f3l_cli", "run", tmp_path / "s.yaml", "--run-dir", run_dir],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=ENV)
+    end = time.time() + 60
+    while not (run_dir / "steps" / "1" / "checkpoint.npz").exists() and time.time() < end and proc.poll() is None:
+        time.sleep(0.005)
+    proc.send_signal(signal.SIGKILL)
+    proc.communicate(timeout=60)
+    from f3l_cli.storage import read_npz
+    _, meta = read_npz(run_dir / "steps" / "1" / "checkpoint.npz")
+    assert not meta["search"]["over"] and meta["search"]["told"] > 0  # killed while searching
+    f3l("resume", run_dir)
+    got, info = fingerprints(run_dir)
+    assert got == expected and info["status"] == "COMPLETED"
