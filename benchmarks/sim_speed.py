@@ -75,7 +75,7 @@ def compile_seconds(engine: str) -> float:
     else:
         from f3l_cli.sim import world
 
-        world.client()
+        world.connect()
     return clock()[0] - w0
 
 

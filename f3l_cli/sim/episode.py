@@ -17,10 +17,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from f3l_cli.sim import cost as cost_mod
+from f3l_cli.sim import simulation
 from f3l_cli.sim.episode_config import EpisodeConfig, HeadingGoal, Noise
 from f3l_cli.sim.fall import has_fallen
 from f3l_cli.sim.feedback import PadForces
-from f3l_cli.sim.simulation import open_simulation
+from f3l_cli.sim.simulation import Simulation
 from f3l_cli.sim.walker import ADAPT_STEPS, START_S, UPPER_BODY_POSTURE, Walker, faced_slopes
 
 __all__ = ["ADAPT_STEPS", "CONTROL_DT", "START_S", "UPPER_BODY_POSTURE", "Episode", "EpisodeConfig",
@@ -118,16 +119,22 @@ class EpisodeResult:
 
 class Episode:
     """One episode from a fresh world, advanced a control step at a time (`step`), so that two
-    episodes can take turns in one process; `walk` is the whole of it."""
+    episodes can take turns in one process; `walk` is the whole of it. It runs on the simulation
+    it is given, else on one it acquires for itself and releases when it is over."""
 
-    def __init__(self, config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = None):
+    def __init__(self, config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = None,
+                 sim: Simulation | None = None):
         self._wall0 = time.perf_counter()
         self.config, self.on_step = config, on_step
         self._goal = config.heading_goal or constant_heading(0.0)
-        self.sim = open_simulation(config.engine)
+        if sim is not None and sim.engine != config.engine:
+            raise ValueError(f"the episode runs on {config.engine}, the simulation given is {sim.engine}'s")
+        self._acquired = sim is None
+        self.sim = simulation.acquire(config.engine) if sim is None else sim
         self.sim.reset(physics_hz=config.physics_hz, solver_iterations=config.solver_iterations,
                        rigid_upper=config.rigid_upper, gui=config.gui)
-        self.walker = Walker(config, self.sim.joint_names, self.sim.joint_limits)
+        self.joint_names = self.sim.joint_names
+        self.walker = Walker(config, self.joint_names, self.sim.joint_limits)
         self.sim.place(self.walker.posture)
         self.n_steps = int(round(config.duration / CONTROL_DT))
         self.step_index = 0
@@ -147,6 +154,23 @@ class Episode:
         episode is over (the last step only senses)."""
         if self.done:
             return False
+        try:
+            more = self._step()
+        except BaseException:
+            self._finish()
+            raise
+        if not more:
+            self._finish()
+        return more
+
+    def _finish(self) -> None:
+        """The episode is over: a simulation it acquired goes back for the next one."""
+        self.done = True
+        if self._acquired:
+            self._acquired = False
+            simulation.release(self.sim)
+
+    def _step(self) -> bool:
         c, sim, prof = self.config, self.sim, self.profile
         step = self.step_index
         t = step * CONTROL_DT
@@ -202,7 +226,7 @@ class Episode:
         return EpisodeResult(
             times=np.array(times), track=track_arr, heights=np.array(self._heights),
             headings=np.unwrap(np.array(self._headings)), goals=goals_arr, a_turn=np.array(self._a_turn),
-            joint_names=self.sim.joint_names, joint_angles=np.array(self._angles), rewards=rewards,
+            joint_names=self.joint_names, joint_angles=np.array(self._angles), rewards=rewards,
             fell=self.fall_step is not None,
             fall_time=None if self.fall_step is None else self.fall_step * CONTROL_DT,
             cost=cost_mod.episode_cost(rewards),
@@ -210,6 +234,8 @@ class Episode:
             sim_seconds=times[-1], wall_seconds=time.perf_counter() - self._wall0, profile=dict(self.profile))
 
 
-def walk(config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = None) -> EpisodeResult:
-    """Simulate one episode from a fresh world; nothing carries over from an earlier one."""
-    return Episode(config, on_step).result()
+def walk(config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = None,
+         sim: Simulation | None = None) -> EpisodeResult:
+    """Simulate one episode from a fresh world (on `sim`, else on a simulation of its own);
+    nothing carries over from an earlier one."""
+    return Episode(config, on_step, sim).result()

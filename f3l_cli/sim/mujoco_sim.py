@@ -1,14 +1,16 @@
 """The simulation facade on MuJoCo: the MJCF robot (`robots/make_mjcf.py`) behind the same verbs
 and readings as PyBullet's.
 
-Each compiled model is kept for the process; every `reset` gives it a new `MjData` and sets the
-options an episode may change (time step, solver iterations, gravity), so a rollout does not
-depend on what ran before it. MuJoCo's body frames are the link frames (no inertial-frame trap);
+Each model is compiled once per process; a simulation steps a copy of its own, and every `reset`
+gives it a new `MjData` and sets the options an episode may change (time step, solver iterations,
+gravity), so a rollout does not depend on what ran before it or beside it. MuJoCo's body frames
+are the link frames (no inertial-frame trap);
 the free joint's angular velocity is in the torso frame and is turned into the world's.
 """
 
 from __future__ import annotations
 
+import copy
 import logging
 import math
 from collections.abc import Mapping, Sequence
@@ -33,7 +35,7 @@ _BAD_STATE = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarni
 
 
 def model(rigid_upper: bool) -> mujoco.MjModel:
-    """The compiled robot, once per process."""
+    """The compiled robot, once per process (a template: simulations step copies of it)."""
     if rigid_upper not in _models:
         _models[rigid_upper] = mujoco.MjModel.from_xml_path(str(MJCF_RIGID_UPPER if rigid_upper else MJCF_FULL))
     return _models[rigid_upper]
@@ -58,13 +60,16 @@ class MujocoSimulation:
     def __init__(self) -> None:
         self.model: mujoco.MjModel | None = None
         self.data: mujoco.MjData | None = None
+        self._rigid_upper: bool | None = None
 
     def reset(self, *, physics_hz: float, solver_iterations: int, rigid_upper: bool, gui: bool = False) -> None:
         if gui:
             raise InputError("the window (--gui) is PyBullet's; MuJoCo runs headless here (record "
                              "telemetry with --record and open it in Foxglove)")
         self._substeps = cost.physics_substeps(physics_hz)
-        m = self.model = model(rigid_upper)
+        if self._rigid_upper is not rigid_upper:  # a copy of its own: options set here stay here
+            self.model, self._rigid_upper = copy.copy(model(rigid_upper)), rigid_upper
+        m = self.model
         m.opt.timestep = 1.0 / physics_hz
         m.opt.iterations = int(solver_iterations)
         m.opt.gravity[:] = terrain.gravity(0.0, 0.0)

@@ -1,5 +1,5 @@
-"""The simulation facade on PyBullet: the process's one client (`world`) and the URDF robot
-behind named accessors (`robot`)."""
+"""The simulation facade on PyBullet: a client of its own (`world`) and the URDF robot behind
+named accessors (`robot`)."""
 
 from __future__ import annotations
 
@@ -20,12 +20,18 @@ class PyBulletSimulation:
     def __init__(self) -> None:
         self.robot: Robot | None = None
         self._substeps = 0
+        self._cid: int | None = None
+        self._gui = False
 
     def reset(self, *, physics_hz: float, solver_iterations: int, rigid_upper: bool, gui: bool = False) -> None:
         self._substeps = cost.physics_substeps(physics_hz)
-        cid = world.fresh(physics_hz=physics_hz, solver_iterations=solver_iterations,
-                          gravity=terrain.gravity(0.0, 0.0), gui=gui)
-        self.robot = Robot(cid, rigid_upper=rigid_upper)
+        if self._cid is not None and gui != self._gui:
+            p.disconnect(physicsClientId=self._cid)  # the other kind of client is asked for
+            self._cid = None
+        self._cid = world.fresh(self._cid, physics_hz=physics_hz, solver_iterations=solver_iterations,
+                                gravity=terrain.gravity(0.0, 0.0), gui=gui)
+        self._gui = gui
+        self.robot = Robot(self._cid, rigid_upper=rigid_upper)
         self.joint_names = self.robot.joint_names
         self.joint_limits = self.robot.joint_limits
 

@@ -12,8 +12,9 @@ An episode talks to the robot through five verbs and never imports an engine:
   most `max_torque` N·m, then one 8 ms control step of physics;
 - `sense()`: what the robot's sensors and the fall rule read, as a `Sensed` record.
 
-`link_transforms()` and `link_position(link)` serve telemetry and tests. `open_simulation(engine)`
-gives the process's simulation for an engine, importing the engine only then.
+`link_transforms()` and `link_position(link)` serve telemetry and tests. Each episode holds its
+own simulation (`acquire` / `release`, or one `create`d for it), so episodes that take turns in
+one process never share a world.
 """
 
 from __future__ import annotations
@@ -80,21 +81,33 @@ class Simulation(Protocol):
     def link_position(self, link: str) -> np.ndarray: ...
 
 
-_open: dict[str, Simulation] = {}
-
-
 def check_engine(engine: str) -> str:
     if engine not in ENGINES:
         raise InputError(f"unknown physics engine {engine!r}; known: {', '.join(ENGINES)}")
     return engine
 
 
-def open_simulation(engine: str) -> Simulation:
-    """The process's one simulation of `engine`, created on first use."""
-    if check_engine(engine) not in _open:
-        if engine == "pybullet":
-            from f3l_cli.sim.pybullet_sim import PyBulletSimulation as cls
-        else:
-            from f3l_cli.sim.mujoco_sim import MujocoSimulation as cls
-        _open[engine] = cls()
-    return _open[engine]
+def create(engine: str) -> Simulation:
+    """A new simulation of `engine`, owned by its caller (its own PyBullet client, its own copy of
+    the compiled MuJoCo model), importing the engine only then."""
+    if check_engine(engine) == "pybullet":
+        from f3l_cli.sim.pybullet_sim import PyBulletSimulation as cls
+    else:
+        from f3l_cli.sim.mujoco_sim import MujocoSimulation as cls
+    return cls()
+
+
+_idle: dict[str, list[Simulation]] = {}
+
+
+def acquire(engine: str) -> Simulation:
+    """A simulation of `engine` that no running episode holds: one released earlier in this
+    process (a PyBullet client costs milliseconds to connect, and every episode resets its world
+    anyway), else a new one. Two episodes that take turns each hold their own."""
+    idle = _idle.setdefault(check_engine(engine), [])
+    return idle.pop() if idle else create(engine)
+
+
+def release(sim: Simulation) -> None:
+    """Give back a simulation `acquire` gave, for a later episode to reset and reuse."""
+    _idle.setdefault(sim.engine, []).append(sim)

@@ -1,4 +1,4 @@
-"""The process's one PyBullet client, created lazily, reset before every rollout.
+"""PyBullet clients: each simulation connects its own and resets it before every rollout.
 
 PyBullet writes from C to file descriptors 1 and 2, so `contextlib.redirect_stdout` cannot keep
 stdout clean for JSON and paths: `quiet()` redirects the descriptors themselves.
@@ -10,7 +10,6 @@ import contextlib
 import os
 import sys
 
-_client: int | None = None
 CONTACT_BREAKING_M = 0.001
 
 
@@ -38,18 +37,17 @@ with quiet():  # the import itself prints its build time to fd 2
 p = pybullet
 
 
-def client(gui: bool = False) -> int:
-    """The process-wide PyBullet client (DIRECT unless gui is asked for on first use)."""
-    global _client
-    if _client is None or not p.isConnected(_client):
-        with quiet():
-            _client = p.connect(p.GUI if gui else p.DIRECT)
-    return _client
+def connect(gui: bool = False) -> int:
+    """A new PyBullet client of its own (DIRECT, or the GUI: one per process)."""
+    with quiet():
+        return p.connect(p.GUI if gui else p.DIRECT)
 
 
-def fresh(*, physics_hz: float, solver_iterations: int, gravity, gui: bool = False) -> int:
-    """Reset the client to an empty world with the given physics settings; returns the client id."""
-    cid = client(gui)
+def fresh(cid: int | None = None, *, physics_hz: float, solver_iterations: int, gravity, gui: bool = False) -> int:
+    """Reset client `cid` (a new one when None or disconnected) to an empty world with the given
+    physics settings; returns the client id."""
+    if cid is None or not p.isConnected(cid):
+        cid = connect(gui)
     p.resetSimulation(physicsClientId=cid)
     # Contacts are kept from 1 mm apart (PyBullet's default is 20 mm): the swing foot clears the
     # ground by only 3-4 mm, so the default made its pads speculative contacts at every step.

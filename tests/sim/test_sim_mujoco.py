@@ -22,7 +22,7 @@ from f3l_cli.errors import InputError  # noqa: E402
 from f3l_cli.sim import episode, mujoco_sim  # noqa: E402
 from f3l_cli.sim.model import MJCF_FULL, MJCF_RIGID_UPPER  # noqa: E402
 from f3l_cli.sim.servo import ServoModel  # noqa: E402
-from f3l_cli.sim.simulation import SimulationError, open_simulation  # noqa: E402
+from f3l_cli.sim.simulation import SimulationError, create  # noqa: E402
 from f3l_cli.sim.walker import Walker  # noqa: E402
 from f3l_cli.tasks.darwin_slopes import DarwinSlopes  # noqa: E402
 
@@ -80,7 +80,7 @@ def test_pads_are_the_urdf_pads_and_the_only_foot_contact():
 
 
 def placed(engine, rigid_upper=False):
-    sim = open_simulation(engine)
+    sim = create(engine)
     sim.reset(physics_hz=500, solver_iterations=50, rigid_upper=rigid_upper)
     walker = Walker(episode.EpisodeConfig(engine=engine), sim.joint_names, sim.joint_limits)
     sim.place(walker.posture)

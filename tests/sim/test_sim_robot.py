@@ -63,7 +63,8 @@ def test_standing_height_matches_the_facts():
     robot.set_torso_pose((0, 0, 1.0), (0, 0, 0, 1))
     pads = [robot.link_position(n)[2] for n in robot.link_index if "_pad_" in n]
     sole = min(pads) - FACTS["pads"]["size"][2] / 2
-    head_pos = p.getLinkState(robot.body, robot.link_index["head"], computeForwardKinematics=True)
+    head_pos = p.getLinkState(robot.body, robot.link_index["head"], computeForwardKinematics=True,
+                              physicsClientId=robot.cid)
     _, centre, radius, length, rpy = FACTS["collisions"]["head"][0]
     rot = np.array(p.getMatrixFromQuaternion(
         p.multiplyTransforms((0, 0, 0), head_pos[5], (0, 0, 0), p.getQuaternionFromEuler(rpy))[1])).reshape(3, 3)
@@ -75,7 +76,7 @@ def test_standing_height_matches_the_facts():
 
 def test_torso_pose_is_the_urdf_link_frame_not_the_inertial_frame():
     robot = fresh_robot()
-    inertial = p.getDynamicsInfo(robot.body, -1)[4]
+    inertial = p.getDynamicsInfo(robot.body, -1, physicsClientId=robot.cid)[4]
     assert 2 * math.acos(min(1.0, abs(inertial[3]))) > 0.4  # the trap: a rotated principal frame
     orn = p.getQuaternionFromEuler((0.05, 0.1, 0.3))
     robot.set_torso_pose((0.1, -0.2, 0.5), orn)
