@@ -9,9 +9,16 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic_core import PydanticCustomError
 
 from f3l_cli.errors import SettingsError
+
+#: the largest round r: its Cholesky factor alone holds r(r+1)/2 floats (0.4 GB at 10 000, 4 TB at
+#: 1e6), and an exact CrKR unit of n rollouts holds as much
+MAX_ROLLOUTS_PER_RUN = 10_000
+#: the smallest σ_k whose square (the kernel divides by it) is a normal float, not an underflow to 0
+MIN_KERNEL_STD_DEV = math.sqrt(2.0 * 2.0 ** -1022)
 
 
 def describe_validation_error(exc: ValidationError, prefix: str = "") -> str:
@@ -54,7 +61,8 @@ class UnitSettings(BaseModel):
                                             "(σ² ← σ*² exp(-a n (k(s,s) - σ*²))); 0: off.")
     rollouts_per_run: int = Field(300, alias="rolloutsPerRun", ge=1,
                                   description="r: samples per round; a round's regression is folded into the "
-                                              "accumulated mean when it fills (a split).")
+                                              "accumulated mean when it fills (a split). At most "
+                                              f"{MAX_ROLLOUTS_PER_RUN} (memory).")
     maximum_cost: float = Field(math.inf, alias="maximumCost", gt=0,
                                 description="Trials costing more are rejected: counted, never learned from.")
     maximum_cost_standardized: float = Field(math.inf, alias="maximumCostStandardized", gt=0,
@@ -84,6 +92,27 @@ class UnitSettings(BaseModel):
             super().__init__(**data)
         except ValidationError as exc:
             raise SettingsError(describe_validation_error(exc)) from None
+
+    @field_validator("rollouts_per_run")
+    @classmethod
+    def _round_fits_in_memory(cls, value: int) -> int:
+        if value > MAX_ROLLOUTS_PER_RUN:
+            raise PydanticCustomError(
+                "rollouts_per_run_too_large",
+                "{value} rollouts in one round do not fit in memory (its Cholesky factor alone holds "
+                "r(r+1)/2 floats, {gib} GiB), give at most {most}",
+                {"value": value, "gib": f"{value * (value + 1) / 2 * 8 / 2**30:.3g}", "most": MAX_ROLLOUTS_PER_RUN})
+        return value
+
+    @field_validator("kernel_std_dev")
+    @classmethod
+    def _kernel_std_dev_squares(cls, value: float) -> float:
+        if value < MIN_KERNEL_STD_DEV:
+            raise PydanticCustomError(
+                "kernel_std_dev_underflow",
+                "{value} is so small that its square underflows to 0 (the kernel divides by it), "
+                "give at least {least} (in state units)", {"value": value, "least": f"{MIN_KERNEL_STD_DEV:.1e}"})
+        return value
 
     @model_validator(mode="after")
     def _check_consistency(self) -> "UnitSettings":

@@ -309,6 +309,8 @@ class _Compiler:
         ranges = self._ranges(st.ranges, path + ("ranges",))
         merged = {**self.spec.defaults, **st.settings}
         step_settings = self._step_settings(merged, sid)
+        if step_settings is not None:
+            self._check_test_grid(step_settings.testStates, ranges, sid)
         learned, fixed = [], []
         for i, name in enumerate(st.learn):
             if name not in signatures:
@@ -505,6 +507,17 @@ class _Compiler:
             self.p.add(path, message)
         return learner, (False if problems else peer)
 
+    def _check_test_grid(self, points: int, ranges, sid: str) -> None:
+        """The step's test grid has testStates points per free state: bounded as an evaluation's grid."""
+        free = sum(lo != hi for lo, hi in ranges)
+        if points ** free > MAX_GRID_CELLS:
+            most = int(MAX_GRID_CELLS ** (1 / free))
+            while (most + 1) ** free <= MAX_GRID_CELLS:  # the float root may fall short by one
+                most += 1
+            self.p.add(self._place("testStates", sid), f"{points} points on each of step {sid}'s {free} free "
+                       f"states make a test grid of {points ** free} points, more than an evaluation's grid "
+                       f"may have ({MAX_GRID_CELLS}): give testStates at most {most}")
+
     def _ranges(self, given: dict, path: tuple) -> tuple[tuple[float, float], ...]:
         out = list(self.space)
         for name, value in given.items():
@@ -514,7 +527,10 @@ class _Compiler:
             i = self.states.index(name)
             low, high = self.space[i]
             if isinstance(value, list):
-                if len(value) != 2 or not all(math.isfinite(v) for v in value) or value[0] > value[1]:
+                if len(value) == 2 and not all(math.isfinite(v) for v in value):
+                    self.p.add(path + (name,), f"a range's bounds must be finite numbers, got {value}")
+                    continue
+                if len(value) != 2 or value[0] > value[1]:
                     self.p.add(path + (name,), f"a range is [low, high] with low <= high, got {value}")
                     continue
                 r = (float(value[0]), float(value[1]))
@@ -542,6 +558,21 @@ class _Compiler:
                 continue
             if set(h.parameters) != set(p_names):
                 self.p.add(path + (i, "parameters"), f"give exactly the primitive's parameters: {', '.join(p_names)}")
+                continue
+            bad = False
+            for j, n in zip(sig.states, s_names):
+                low, high = self.space[j]
+                value = h.state[n]
+                if not math.isfinite(value) or not low <= value <= high:
+                    self.p.add(path + (i, "state", n), f"a hint's state must be finite, got {value}"
+                               if not math.isfinite(value) else
+                               f"{value} is outside the task's range for {n!r}: [{low}, {high}]")
+                    bad = True
+            for n in p_names:
+                if not math.isfinite(h.parameters[n]):
+                    self.p.add(path + (i, "parameters", n), f"a hint's parameter must be finite, got {h.parameters[n]}")
+                    bad = True
+            if bad:
                 continue
             S.append([h.state[n] for n in s_names])
             P.append([h.parameters[n] for n in p_names])

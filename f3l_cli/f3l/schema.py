@@ -10,9 +10,14 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_serializer
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, field_validator, model_serializer
+from pydantic_core import PydanticCustomError
 
 from f3l_cli.crkr.learners import PEERS
+
+#: the longest rolloutTimeout, in seconds (a day): the executor waits on deadlines computed from
+#: it, which a value such as 1e300 overflows
+MAX_ROLLOUT_TIMEOUT = 86_400.0
 
 
 def _as_name(value: Any) -> Any:
@@ -39,12 +44,23 @@ class StepSettings(_Model):
     checkpointEvery: int = Field(100, ge=1, description="Rollouts between checkpoints (at batch boundaries).")
     testEvery: int = Field(100, ge=0, description="Rollouts between learning-curve points: the mix's "
                            "deterministic cost on a fixed test grid (0: no curve).")
-    testStates: int = Field(5, ge=1, description="Test-grid points per free state variable.")
+    testStates: int = Field(5, ge=1, description="Test-grid points per free state variable (the grid "
+                            "has at most an evaluation's 40 000 points).")
     maxFailedRollouts: int = Field(50, ge=0, description="Failed rollouts (task raised, NaN, "
                                    "non-positive cost) tolerated in a step before the run stops.")
     rolloutTimeout: float | None = Field(None, gt=0, allow_inf_nan=False, description="Seconds a rollout "
                                          "may run; one that runs longer is stopped (its worker "
-                                         "replaced) and recorded as failed (default: no limit).")
+                                         "replaced) and recorded as failed (at most a day; default: no limit).")
+
+    @field_validator("rolloutTimeout")
+    @classmethod
+    def _timeout_within_a_day(cls, value: float | None) -> float | None:
+        if value is not None and value > MAX_ROLLOUT_TIMEOUT:
+            raise PydanticCustomError(
+                "rollout_timeout_too_large", "{value} s is longer than a rollout may be given "
+                "(at most {most} s, a day); leave rolloutTimeout out for no limit",
+                {"value": f"{value:g}", "most": f"{MAX_ROLLOUT_TIMEOUT:g}"})
+        return value
 
     @model_serializer(mode="wrap")
     def _dump(self, handler):

@@ -1,6 +1,6 @@
-"""Reading a structure file: a safe loader that refuses duplicate keys, reads ``1e-3`` as a
-number (YAML 1.1 would make it a string), and remembers where every key is so that errors can
-name the line.
+"""Reading a structure file: a safe loader that refuses duplicate keys and anchors/aliases, reads
+``1e-3`` as a number (YAML 1.1 would make it a string), and remembers where every key is so that
+errors can name the line.
 """
 
 from __future__ import annotations
@@ -22,7 +22,21 @@ _FLOAT = re.compile(r"""^(?:[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?(?:[eE][-+]?[0-9]
 
 
 class _Loader(yaml.SafeLoader):
-    """SafeLoader + YAML 1.2 floats + duplicate keys refused."""
+    """SafeLoader + YAML 1.2 floats + duplicate keys refused + anchors and aliases refused."""
+
+    name = "<structure>"
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        # An alias repeats its anchor's node: nine of nine ("billion laughs") expand to 9^9
+        # values when the document is constructed. Refused at the first one, before any work.
+        event = self.peek_event()
+        if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None) is not None:
+            mark = event.start_mark
+            what = f"alias *{event.anchor}" if isinstance(event, yaml.AliasEvent) else f"anchor &{event.anchor}"
+            raise StructureError(f"{self.name}:{mark.line + 1}:{mark.column + 1}: YAML {what}: anchors "
+                                 "and aliases (&name, *name, <<: *name) are not read in a structure; "
+                                 "write the values out (shared settings go under 'defaults')")
+        return super().compose_node(parent, index)
 
 
 _Loader.yaml_implicit_resolvers = {k: list(v) for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
@@ -92,10 +106,14 @@ def _walk(node: yaml.Node, path: tuple, marks: dict, seen_name: str) -> None:
 
 def load_text(text: str, name: str = "<structure>") -> Source:
     """Parse YAML text safely; syntax errors and duplicate keys become StructureError."""
+    composer = _Loader(text)
+    composer.name = name
     try:
-        node = yaml.compose(text, Loader=_Loader)
+        node = composer.get_single_node()
     except yaml.YAMLError as exc:
         raise _yaml_error(exc, name) from None
+    finally:
+        composer.dispose()
     if node is None:
         raise StructureError(f"{name}: the file is empty; a structure needs at least task, "
                              "parameters, primitives and steps")

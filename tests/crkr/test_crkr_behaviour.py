@@ -167,6 +167,17 @@ def test_settings_take_thesis_names_and_refuse_unknown_ones():
         UnitSettings(rolloutsPerRun=0)
 
 
+def test_a_round_that_cannot_be_held_in_memory_and_a_kernel_whose_square_underflows_are_refused():
+    with pytest.raises(SettingsError, match=r"rolloutsPerRun: 1000000000000 rollouts .* do not fit in memory"):
+        UnitSettings(rolloutsPerRun=10**12)  # a 7.3 TiB round, refused before it is allocated
+    with pytest.raises(SettingsError, match="kernelStdDev: 1e-300 is so small that its square underflows"):
+        UnitSettings(kernelStdDev=1e-300)  # its square is 0: the kernel divided by zero
+    assert UnitSettings(rolloutsPerRun=10_000).rollouts_per_run == 10_000
+    unit = CrKRPlusPlus(UnitSettings(kernelStdDev=1e-150), seed=0)
+    unit.train([0.0], unit.sample([0.0]), 1.0)
+    assert np.isfinite(unit.mean([[0.0], [1.0]])).all()
+
+
 @pytest.mark.parametrize("state, residual, cost, message", [
     ([[0.0, 1.0]], [0.0], 1.0, "1 value"),
     ([0.0, 1.0], [0.0], 1.0, "train takes one state, got 2"),

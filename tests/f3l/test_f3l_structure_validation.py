@@ -168,3 +168,67 @@ def test_the_evaluation_block_is_checked_and_kept_in_the_resolved_structure():
     refused(GOOD + 'evaluation: {grid: {s_frontal: "0:1"}}\n', "evaluation.grid.s_frontal", "LO:HI:N")
     refused(GOOD + 'evaluation: {grid: {s_frontal: "-0.5:0.1:3"}}\n', "inside the task's range")
     refused(GOOD + 'evaluation: {options: {nope: 1}}\n', "evaluation.options", "nope")
+
+
+# -- issue 26: what `validate` passed and a run then crashed or hung on ---------------------------
+def test_yaml_aliases_are_refused_at_once(tmp_path, one_error_line):
+    import os
+    import subprocess
+    import sys
+    import time
+    # six levels of nine aliases: 9^6 values once expanded (nine levels ran past a minute at 3.3 GB)
+    lines = ['a0: &a0 ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]']
+    lines += [f"a{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 9)}]" for i in range(1, 7)]
+    (tmp_path / "laughs.yaml").write_text("\n".join(lines) + "\n")
+    started = time.monotonic()
+    done = subprocess.run([sys.executable, "-m", "f3l_cli", "validate", "laughs.yaml"], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=60, env={**os.environ, "OPENBLAS_NUM_THREADS": "1"})
+    one_error_line(done, "laughs.yaml:1:", "anchor &a0", "write the values out")
+    assert time.monotonic() - started < 20
+    refused(GOOD.replace("defaults: {lambda: 150", "defaults: &d {lambda: 150"), "s.yaml:4:", "anchor &d")
+    refused(GOOD.replace('"2": {learn: [lateral]}', '"2": {learn: [lateral], settings: *x}'), "alias *x")
+
+
+def test_a_test_grid_larger_than_an_evaluations_is_refused():
+    # step 2 draws both states: testStates² points (20000 -> 4e8, memory exhausted)
+    refused(GOOD.replace("samplesToStop: 50}", "samplesToStop: 50, testStates: 20000}"), "defaults.testStates",
+            "step 2's 2 free states", "400000000 points", "testStates at most 200")
+    compile_text(GOOD.replace("samplesToStop: 50}", "samplesToStop: 50, testStates: 200}"))
+    refused(GOOD.replace('"2": {learn: [lateral]}', '"2": {learn: [lateral], settings: {testStates: 40001}}'),
+            "steps.2.settings.testStates", "testStates at most 200")
+
+
+def test_a_round_too_large_for_memory_and_a_kernel_whose_square_underflows_are_refused():
+    refused(GOOD.replace("lambda: 150", "lambda: 150, rolloutsPerRun: 1000000000000"), "defaults.rolloutsPerRun",
+            "do not fit in memory", "at most 10000")
+    refused(GOOD.replace("varianceMultiplier: 2", "kernelStdDev: 1e-300"), "steps.3.settings.kernelStdDev",
+            "square underflows", "at least 2.1e-154")
+    compile_text(GOOD.replace("lambda: 150", "lambda: 150, rolloutsPerRun: 10000, kernelStdDev: 1e-150"))
+
+
+def test_a_rollout_timeout_beyond_a_day_is_refused():
+    refused(GOOD.replace("samplesToStop: 50}", "samplesToStop: 50, rolloutTimeout: 1e300}"),
+            "defaults.rolloutTimeout", "at most 86400 s", "leave rolloutTimeout out for no limit")
+    assert compile_text(GOOD.replace("samplesToStop: 50}", "samplesToStop: 50, rolloutTimeout: 86400}")) \
+        .step("1").settings.rolloutTimeout == 86400
+
+
+HINTED = GOOD.replace('"2": {learn: [lateral]}', '''"2": {learn: [lateral], hints: {lateral: [
+        {state: {s_lateral: 0.1}, parameters: {C_left_hPitch: 0, C_left_kPitch: 0, C_right_hPitch: 0,
+         C_right_kPitch: 0, O_aRoll: 0, A_balancingLeft: 1, A_balancingRight: 0}, cost: 0.5}]}}''')
+
+
+def test_a_hint_with_nan_or_a_state_outside_the_tasks_range_is_refused():
+    assert compile_text(HINTED).step("2").learn[0].hints[0].tolist() == [[0.1]]
+    refused(HINTED.replace("s_lateral: 0.1", "s_lateral: 5"), "steps.2.hints.lateral[0].state.s_lateral",
+            "5.0 is outside the task's range", "[-0.2, 0.2]")
+    refused(HINTED.replace("s_lateral: 0.1", "s_lateral: .nan"), "steps.2.hints.lateral[0].state.s_lateral",
+            "must be finite")
+    refused(HINTED.replace("A_balancingLeft: 1", "A_balancingLeft: .nan"),
+            "steps.2.hints.lateral[0].parameters.A_balancingLeft", "must be finite, got nan")
+
+
+def test_infinite_range_bounds_are_blamed_on_finiteness_not_order():
+    message = refused(GOOD.replace("[-0.1, 0.1]", "[-.inf, .inf]"), "steps.1.ranges.s_frontal",
+                      "bounds must be finite")
+    assert "low <= high" not in message
