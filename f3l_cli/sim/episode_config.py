@@ -27,6 +27,10 @@ if TYPE_CHECKING:
 
     from f3l_cli.sim.feedback import FeedbackSwitches
 
+#: the longest episode (s): 36 of the thesis' 100 s episodes; an episode runs in one go, with no
+#: progress to show, and its telemetry grows with it
+MAX_EPISODE_S = 3600.0
+
 HeadingGoal = Callable[[float, "np.ndarray"], float]  # (t, torso ground position) -> θ_goal (rad)
 
 
@@ -131,12 +135,18 @@ class EpisodeConfig:
         for name in ("s_frontal", "s_lateral"):
             _number(self, name, "must be a slope in radians within ±1", lambda v: abs(v) < 1.0)
         for name in ("fade_s", "hold_s"):
-            _number(self, name, "must be a finite number of seconds ≥ 0", lambda v: v >= 0)
+            _number(self, name, f"must be a finite number of seconds ≥ 0 and at most {MAX_EPISODE_S:g}",
+                    lambda v: 0 <= v <= MAX_EPISODE_S)
         if self.duration_s is not None:
-            _number(self, "duration_s", "must be a finite number of seconds > 0", lambda v: v > 0)
+            _number(self, "duration_s", f"must be a finite number of seconds > 0 and at most {MAX_EPISODE_S:g} "
+                    "(an episode's longest)", lambda v: 0 < v <= MAX_EPISODE_S)
         elif self.duration <= 0:
             raise EpisodeSettingError("duration_s", "must be given when fade and hold are both 0 (the episode "
                                                     "would be empty)")
+        elif self.duration > MAX_EPISODE_S:
+            raise EpisodeSettingError("duration_s", f"defaults to fade + hold = {self.duration:g} s, longer than "
+                                                    f"an episode may be ({MAX_EPISODE_S:g} s): shorten them, "
+                                                    "or give the duration")
         unknown = sorted(set(self.params) - set(DEFAULTS))
         if unknown:
             raise EpisodeSettingError("params", f"names unknown parameters {unknown}; known: {', '.join(DEFAULTS)}")

@@ -31,6 +31,8 @@ def test_every_setting_has_a_description():
     ({"s_frontal": 1.0}, "s_frontal", "within ±1"), ({"s_lateral": math.nan}, "s_lateral", "within ±1"),
     ({"fade_s": -1.0}, "fade_s", "≥ 0"), ({"hold_s": math.inf}, "hold_s", "≥ 0"), ({"fade_s": "2"}, "fade_s", "'2'"),
     ({"duration_s": 0.0}, "duration_s", "> 0"), ({"fade_s": 0.0, "hold_s": 0.0}, "duration_s", "empty"),
+    ({"duration_s": 1e9}, "duration_s", "at most 3600"), ({"hold_s": 3601.0}, "hold_s", "at most 3600"),
+    ({"fade_s": 3000.0, "hold_s": 3000.0}, "duration_s", "fade + hold = 6000 s"),
     ({"params": {"nope": 1.0}}, "params", "unknown parameters ['nope']"),
     ({"params": {"O_hPitch": math.nan}}, "params", "finite"),
     ({"solver_iterations": 0}, "solver_iterations", "integer ≥ 1"),

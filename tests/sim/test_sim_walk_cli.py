@@ -151,3 +151,12 @@ def test_user_mistakes_give_one_error_line_and_no_traceback(args, message, tmp_p
     assert done.returncode != 0
     assert message in done.stderr and "Traceback" not in done.stderr
     assert done.stdout == ""
+
+
+@pytest.mark.parametrize("args, said", [(["--duration", "1e9"], ["--duration", "at most 3600"]),
+                                        (["--fade", "1e9"], ["--fade", "at most 3600"]),
+                                        (["--fade", "3000", "--hold", "3000"], ["--duration", "(3600 s)"])])
+def test_an_absurd_walk_duration_is_refused_with_its_bound(args, said, tmp_path, one_error_line):
+    done = f3l("walk", *args, "--record", "w.mcap", cwd=tmp_path)  # ran silently for ever
+    one_error_line(done, *said)
+    assert done.stdout == "" and "walking" not in done.stderr and not (tmp_path / "w.mcap").exists()
