@@ -19,10 +19,14 @@ import numpy as np
 
 from f3l_cli.crkr import CrKR, CrKRPlusPlus, UnitSettings, learner_class
 from f3l_cli.crkr.learners import LEARNERS, SETTINGS
+from f3l_cli.crkr.settings import MAX_ROLLOUTS_PER_RUN
 from f3l_cli.errors import InputError
 
 EVAL_EVERY = 60
 TIMING_WINDOW = 60
+#: the most rollouts of one benchmark run (the thesis' runs have 900 to 12 000): a run shows no
+#: result before it ends, and a billion would run for days
+MAX_ROLLOUTS = 1_000_000
 
 
 @dataclass(frozen=True)
@@ -148,9 +152,17 @@ def run_benchmark(problems: dict[str, Problem], problem_name: str, rollouts: int
         raise InputError(f"unknown problem {problem_name!r}; choose one of {sorted(problems)}")
     if rollouts < 1 or repeats < 1:
         raise InputError("--rollouts and --repeats must be at least 1")
+    if rollouts > MAX_ROLLOUTS:
+        raise InputError(f"--rollouts {rollouts}: at most {MAX_ROLLOUTS} rollouts per run")
+    if seed < 0:
+        raise InputError(f"--seed {seed}: a seed is an integer ≥ 0")
     problem = problems[problem_name]
     splits = list(splits)
     plan = plan_runs(learners, splits)
+    if rollouts > MAX_ROLLOUTS_PER_RUN and any(name == "crkr" for name, _ in plan):
+        raise InputError(f"--rollouts {rollouts}: exact CrKR keeps every rollout in one system, which holds "
+                         f"at most {MAX_ROLLOUTS_PER_RUN} (memory); leave out split 'none' / --learner crkr, "
+                         "or give fewer rollouts")
     for name in (overrides or {}):
         if name not in {n for n, _ in plan}:
             raise InputError(f"--set {name}.…: learner {name!r} is not run here")

@@ -110,8 +110,8 @@ def bench_contextual(
     if problem not in PROBLEMS:
         raise InputError(f"unknown problem {problem!r}; choose one of {sorted(PROBLEMS)}")
     splits = [parse_split(s) for s in (split or ["300"])]
-    _run(PROBLEMS, problem, rollouts or PAPER_ROLLOUTS[problem], splits, learner or ["crkr++", "creps", "ccmaes"],
-         False, repeats, seed, parse_overrides(set_), json_path, plots)
+    _run(PROBLEMS, problem, PAPER_ROLLOUTS[problem] if rollouts is None else rollouts, splits,
+         learner or ["crkr++", "creps", "ccmaes"], False, repeats, seed, parse_overrides(set_), json_path, plots)
 
 
 def register(app: typer.Typer) -> None:

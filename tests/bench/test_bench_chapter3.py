@@ -75,3 +75,17 @@ def test_an_unwritable_output_path_is_an_error_line_not_a_traceback(tmp_path):
     out = subprocess.run([sys.executable, "-m", "f3l_cli", "bench", "crkr", "--rollouts", "60", "--split", "60",
                           "--json", str(blocker / "r.json")], capture_output=True, text=True, timeout=60)
     assert out.returncode == 1 and out.stderr.startswith("error: ") and "Traceback" not in out.stderr
+
+
+@pytest.mark.parametrize("args, said", [
+    (["crkr", "--rollouts", "1000000000"], ["--rollouts 1000000000", "at most 1000000"]),  # ran for days
+    (["crkr", "--rollouts", "20000", "--split", "none"], ["exact CrKR", "at most 10000"]),  # 1.6 GB and growing
+    (["crkr", "--seed", "-1"], ["--seed -1", "≥ 0"]),  # a traceback from SeedSequence
+    (["contextual", "--seed", "-1"], ["--seed -1", "≥ 0"]),
+    (["contextual", "--rollouts", "0"], ["--rollouts", "at least 1"]),  # ran the paper's 10,000
+])
+def test_bench_refuses_absurd_rollouts_negative_seeds_and_zero_rollouts(args, said, one_error_line):
+    out = subprocess.run([sys.executable, "-m", "f3l_cli", "bench", *args], capture_output=True, text=True,
+                         timeout=60, env=dict(os.environ, OPENBLAS_NUM_THREADS="1"))
+    one_error_line(out, *said)
+    assert out.stdout == ""
