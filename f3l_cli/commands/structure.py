@@ -170,8 +170,10 @@ def export(run_dir: Path = typer.Argument(..., help="A completed run directory."
            ) -> None:
     """Write the learned policy as one file (arrays + JSON, no pickle) that needs no run directory."""
     from f3l_cli.runs.export import run_policy
+    from f3l_cli.runs.rundir import refuse_replacing_run_files
     if not output.parent.is_dir():
         raise StructureError(f"{output}: folder {output.parent} does not exist")
+    refuse_replacing_run_files(output, "-o")
     policy, _, _ = run_policy(run_dir, step)
     policy.save(output)
     typer.echo(str(output))

@@ -132,6 +132,8 @@ def _check_writable(path: Path, flag: str) -> None:
         raise InputError(f"{flag} {path}: folder {path.parent} {problem}")
     if path.is_dir():
         raise InputError(f"{flag} {path}: is a folder; name a file")
+    from f3l_cli.runs.rundir import refuse_replacing_run_files
+    refuse_replacing_run_files(path, flag)
     existed = path.exists()
     try:
         with open(path, "ab"):

@@ -57,12 +57,35 @@ def write_json(path: Path, data: dict) -> None:
 
 
 def read_json(path: Path) -> dict:
+    """One of the run directory's JSON records (each an object)."""
     try:
-        return json.loads(path.read_text(encoding="utf-8"))
+        data = json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise RunDirError(f"{path}: missing; is {path.parent} an f3l run directory?") from None
     except (OSError, ValueError) as exc:
         raise RunDirError(f"{path}: damaged ({exc})") from None
+    if not isinstance(data, dict):
+        raise RunDirError(f"{path}: damaged (valid JSON, but {type(data).__name__} where an object of "
+                          "keys belongs)")
+    return data
+
+
+def run_dir_holding(path: Path) -> Path | None:
+    """The run directory that ``path`` lies in (the nearest folder above it with a run.json), or None."""
+    for folder in Path(path).resolve().parents:
+        if (folder / "run.json").is_file():
+            return folder
+    return None
+
+
+def refuse_replacing_run_files(path: Path, flag: str) -> None:
+    """Refuse an output (given as ``flag``) that would replace an existing file of a run directory:
+    its recording, run.json, a result; a new file there is fine."""
+    path = Path(path)
+    run = run_dir_holding(path) if path.exists() else None
+    if run is not None:
+        raise RunDirError(f"{flag} {path}: would replace a file of the run directory {run}; name a new "
+                          "file, or one outside the run directory")
 
 
 def provenance() -> dict:

@@ -324,3 +324,37 @@ def test_learning_curves_continue_a_step_only_from_the_steps_it_comes_after(fini
     independent = curve_panels(curves, {sid: [[-0.2, 0.2]] * 2 for sid in curves}, after)
     assert independent == [[("1", 0), ("2", 0), ("3", max(curves["1"][-1][0], curves["2"][-1][0])),
                             ("6", max(curves["1"][-1][0], curves["2"][-1][0]) + end_of_3)]]
+
+
+# -- issue 26: a run.json that is JSON but not an object, outputs over a run's files ----------------
+def test_a_run_json_that_is_not_an_object_is_named_damaged_and_runs_lists_the_others(finished, tmp_path,
+                                                                                    one_error_line):
+    folder = tmp_path / "runs"
+    shutil.copytree(finished, folder / "a")
+    shutil.copytree(finished, folder / "b")
+    (folder / "b" / "run.json").write_text("[]\n")  # AttributeError in resume, inspect and the whole listing
+    for command in ("resume", "inspect"):
+        one_error_line(f3l(command, folder / "b"), "b/run.json: damaged", "list where an object")
+    proc = f3l("runs", folder, "--json")
+    assert proc.returncode == 0, proc.stderr
+    rows = {Path(r["run_dir"]).name: r for r in json.loads(proc.stdout)}
+    assert rows["a"]["status"] == "COMPLETED"
+    assert rows["b"]["status"] == "DAMAGED" and "run.json: damaged" in rows["b"]["problem"]
+    assert (folder / "b" / "run.json").read_text() == "[]\n"
+
+
+@pytest.mark.parametrize("command, flag, target", [
+    (["export", "{run}"], "-o", "{run}/recording.mcap"),  # replaced the recording, exit 0
+    (["evaluate", "{run}", *GRID], "--json", "{run}/run.json"),  # replaced run.json, exit 0
+    (["evaluate", "{run}", *GRID], "--json", "{run}/steps/1/result/step.json"),
+    (["walk", "--duration", "1"], "--record", "{run}/recording.mcap")])
+def test_an_output_over_a_file_of_the_run_directory_is_refused(command, flag, target, finished, tmp_path,
+                                                               one_error_line):
+    run_dir = tmp_path / "run"
+    shutil.copytree(finished, run_dir)
+    before = {p: p.read_bytes() for p in run_dir.rglob("*") if p.is_file() and p.name != "lock"}
+    target = target.format(run=run_dir)
+    done = f3l(*[a.format(run=run_dir) for a in command], flag, target)
+    one_error_line(done, f"{flag} {target}", f"would replace a file of the run directory {run_dir}")
+    assert {p: p.read_bytes() for p in run_dir.rglob("*") if p.is_file() and p.name != "lock"} == before
+    assert f3l("export", run_dir, "-o", run_dir / "policy.npz").returncode == 0  # a new file there is fine
