@@ -20,12 +20,13 @@ def parse_state(text: str) -> dict[str, float]:
         name, sep, value = part.partition("=")
         if not sep:
             raise InputError(f"--state {text!r}: expected NAME=VALUE,NAME=VALUE")
+        name = name.strip()
+        if name in out:
+            raise InputError(f"--state {text!r}: {name} given twice; give each state once")
         try:
-            out[name.strip()] = float(value)
+            out[name] = float(value)
         except ValueError:
             raise InputError(f"--state {text!r}: {value!r} is not a number") from None
-        if name.strip() in list(out)[:-1]:
-            raise InputError(f"--state {text!r}: {name.strip()} given twice")
     return out
 
 

@@ -101,16 +101,37 @@ class Policy:
     def load(cls, path: str | os.PathLike) -> "Policy":
         arrays, meta = read_npz(path)
         check_header(meta, FORMAT, VERSION, str(path), "make one with `f3l export RUN_DIR -o policy.npz`")
-        primitives = tuple(
-            Primitive.from_arrays({k.split("/", 1)[1]: v for k, v in arrays.items()
-                                   if k.startswith(f"primitive{i}/")}, m)
-            for i, m in enumerate(meta["primitives"]))
+
         def ranges(rows):
             return tuple((float(lo), float(hi)) for lo, hi in rows)
         try:
-            return cls(primitives, meta["combine"], tuple(meta["states"]), tuple(meta["parameters"]),
-                       ranges(meta["space"]), meta["performer"], dict(meta["task_options"]),
-                       tuple(meta["task_states"]), ranges(meta["task_space"]), tuple(meta["task_parameters"]),
-                       tuple(float(v) for v in meta["task_defaults"]), dict(meta.get("source", {})))
-        except (KeyError, TypeError, ValueError) as exc:
+            primitives = tuple(
+                Primitive.from_arrays({k.split("/", 1)[1]: v for k, v in arrays.items()
+                                       if k.startswith(f"primitive{i}/")}, m)
+                for i, m in enumerate(meta["primitives"]))
+            policy = cls(primitives, meta["combine"], tuple(meta["states"]), tuple(meta["parameters"]),
+                         ranges(meta["space"]), meta["performer"], dict(meta["task_options"]),
+                         tuple(meta["task_states"]), ranges(meta["task_space"]), tuple(meta["task_parameters"]),
+                         tuple(float(v) for v in meta["task_defaults"]), dict(meta.get("source", {})))
+        except StoredFileError as exc:
+            raise StoredFileError(f"{path}: {exc}") from None
+        except (KeyError, TypeError, ValueError, AttributeError) as exc:
             raise StoredFileError(f"{path}: damaged policy header ({type(exc).__name__}: {exc})") from None
+        problem = policy._inconsistency()
+        if problem:
+            raise StoredFileError(f"{path}: damaged policy ({problem})")
+        return policy
+
+    def _inconsistency(self) -> str | None:
+        """What in a loaded policy does not fit together (names, lengths), or None."""
+        if len(self.space) != len(self.states):
+            return f"{len(self.space)} state ranges for {len(self.states)} states"
+        if len(self.task_defaults) != len(self.task_parameters):
+            return f"{len(self.task_defaults)} task defaults for {len(self.task_parameters)} task parameters"
+        if not set(self.parameters) <= set(self.task_parameters):
+            return f"parameters {sorted(set(self.parameters) - set(self.task_parameters))} are not the task's"
+        for p in self.primitives:
+            if not (set(p.states) <= set(self.states) and set(p.parameters) <= set(self.parameters)):
+                return (f"primitive {p.name} maps {', '.join(p.states)} to {', '.join(p.parameters)}, "
+                        f"outside the policy's states {', '.join(self.states)} and parameters")
+        return None

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from f3l_cli.crkr import Baseline, Expansion, kernel_from_dict
+from f3l_cli.errors import StoredFileError
 from f3l_cli.storage import check_header, read_npz, write_npz
 
 FORMAT = "f3l-primitive"
@@ -80,10 +81,15 @@ class Primitive:
 
     @classmethod
     def from_arrays(cls, arrays: dict[str, np.ndarray], meta: dict) -> "Primitive":
-        check_header(meta, FORMAT, VERSION, f"primitive {meta.get('name', '?')}")
+        what = f"primitive {meta.get('name', '?')}"
+        check_header(meta, FORMAT, VERSION, what)
+        missing = [k for k in ("name", "states", "parameters") if k not in meta]
+        if missing:
+            raise StoredFileError(f"{what}: damaged header (no {', '.join(missing)})")
         baseline = None
         if "kernels" in meta:
-            exps = tuple(Expansion(kernel_from_dict(k), arrays[f"expansion{i}_centres"], arrays[f"expansion{i}_weights"])
+            d, g = len(meta["states"]), len(meta["parameters"])
+            exps = tuple(_stored_expansion(arrays, i, kernel_from_dict(k), d, g, what)
                          for i, k in enumerate(meta["kernels"]))
             baseline = Baseline(exps, arrays.get("last_states"), arrays.get("last_costs"),
                                 arrays.get("pool_states"), arrays.get("pool_costs"), int(meta["n_samples"]))
@@ -114,3 +120,30 @@ class Primitive:
     def load(cls, path: str | os.PathLike) -> "Primitive":
         arrays, meta = read_npz(path)
         return cls.from_arrays(arrays, meta)
+
+
+def _stored_expansion(arrays: dict[str, np.ndarray], i: int, kernel, d: int, g: int, what: str) -> Expansion:
+    """Expansion i, checked: its centres (n, d) and weights (·, g) present, finite, and as many
+    rows of weights as the kernel gives values over the centres (n for a kernel, fewer for a
+    peer's feature map)."""
+    out = []
+    for key, width in ((f"expansion{i}_centres", d), (f"expansion{i}_weights", g)):
+        if key not in arrays:
+            raise StoredFileError(f"{what}: damaged (array {key} is missing)")
+        a = arrays[key]
+        if a.ndim != 2 or a.shape[1] != width:
+            raise StoredFileError(f"{what}: damaged ({key} has shape {a.shape}; the primitive maps {d} "
+                                  f"state(s) to {g} parameter(s), so it needs (n, {width}))")
+        if not np.issubdtype(a.dtype, np.number) or not np.isfinite(a).all():
+            raise StoredFileError(f"{what}: damaged ({key} holds NaN, infinite or non-numeric values)")
+        out.append(a)
+    centres, weights = out
+    try:
+        with np.errstate(all="ignore"):
+            values = kernel.gram(np.zeros((1, d)), centres).shape[1]
+    except (ValueError, IndexError):
+        values = -1
+    if values != weights.shape[0]:
+        raise StoredFileError(f"{what}: damaged (expansion{i}'s {centres.shape[0]} centres give {max(values, 0)} "
+                              f"kernel values but its weights have {weights.shape[0]} rows)")
+    return Expansion(kernel, centres, weights)

@@ -136,3 +136,42 @@ def test_the_summary_counts_cells_worse_by_each_cost_and_falls():
     assert (s["thesis_cells_worse"], s["thesis_cells_better"]) == (1, 3)
     assert (s["falls"], s["default_falls"]) == (1, 1)
     assert s["mean_thesis_cost"] == pytest.approx(0.15) and s["default_mean_thesis_cost"] == pytest.approx(0.45)
+
+
+def _damaged(tmp_path, how):
+    """The shipped policy with its first primitive's first weights removed, cut or poisoned."""
+    from f3l_cli.storage import read_npz, write_npz
+    arrays, meta = read_npz(ROOT / "learning_structures" / "policies" / "darwin_slopes_quick.npz")
+    key = "primitive0/expansion0_weights"
+    if how == "missing":
+        del arrays[key]
+    elif how == "shape":
+        arrays[key] = arrays[key][:, :-1]
+    elif how == "rows":
+        arrays["primitive0/expansion0_centres"] = arrays["primitive0/expansion0_centres"][:-1]
+    else:
+        arrays[key] = np.where(np.arange(arrays[key].size).reshape(arrays[key].shape) == 0, np.nan, arrays[key])
+    path = tmp_path / f"{how}.npz"
+    write_npz(path, arrays, meta)
+    return path
+
+
+@pytest.mark.parametrize("how, said", [("missing", "array expansion0_weights is missing"),
+                                       ("shape", "expansion0_weights has shape"),
+                                       ("rows", "kernel values but its weights have"),
+                                       ("nan", "expansion0_weights holds NaN")])
+def test_a_policy_file_with_a_missing_array_wrong_shapes_or_nan_weights_is_named(how, said, tmp_path,
+                                                                                 one_error_line):
+    path = _damaged(tmp_path, how)  # KeyError, ValueError, or NaN parameters before
+    for command in (["policy", "show", path, "--state", "s_frontal=0.1,s_lateral=0"],
+                    ["walk", "--policy", path, "--duration", "1"],
+                    ["evaluate", path, "--out", tmp_path / "report"]):
+        out = f3l(*command, cwd=tmp_path, check=False)
+        one_error_line(out, f"{path}: primitive ", ": damaged (", said)
+    assert not (tmp_path / "report").exists()
+
+
+def test_a_state_given_twice_is_refused(one_error_line, tmp_path):
+    out = f3l("policy", "show", "darwin_slopes_quick", "--state", "s_frontal=0.1,s_frontal=0.2", cwd=tmp_path,
+              check=False)  # took the last one without a word
+    one_error_line(out, "s_frontal given twice")
