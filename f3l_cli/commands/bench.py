@@ -37,7 +37,10 @@ def parse_overrides(assignments: list[str]) -> dict[str, dict]:
 def _run(problems: dict, problem: str, rollouts: int, splits: list, learners: list[str] | None, naive: bool,
          repeats: int, seed: int, overrides: dict, json_path: Path | None, plots: Path | None) -> None:
     from f3l_cli.bench.protocol import plan_runs, run_benchmark, summary_rows
+    from f3l_cli.runs.rundir import refuse_replacing_run_files
 
+    if json_path:
+        refuse_replacing_run_files(json_path, "--json")
     err = Console(stderr=True)
     total = rollouts * repeats * len(plan_runs(learners, splits))
     with Progress(TextColumn(f"[bold]{problem}"), BarColumn(), MofNCompleteColumn(), TextColumn("rollouts"),
@@ -110,8 +113,8 @@ def bench_contextual(
     if problem not in PROBLEMS:
         raise InputError(f"unknown problem {problem!r}; choose one of {sorted(PROBLEMS)}")
     splits = [parse_split(s) for s in (split or ["300"])]
-    _run(PROBLEMS, problem, rollouts or PAPER_ROLLOUTS[problem], splits, learner or ["crkr++", "creps", "ccmaes"],
-         False, repeats, seed, parse_overrides(set_), json_path, plots)
+    _run(PROBLEMS, problem, PAPER_ROLLOUTS[problem] if rollouts is None else rollouts, splits,
+         learner or ["crkr++", "creps", "ccmaes"], False, repeats, seed, parse_overrides(set_), json_path, plots)
 
 
 def register(app: typer.Typer) -> None:
