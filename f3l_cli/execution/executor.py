@@ -7,15 +7,14 @@ come back in submission order and the step trains on them in that order, which i
 count never changes a result.
 
 Pools of workers (local processes: :mod:`f3l_cli.execution.pool`; Ray actors:
-:mod:`f3l_cli.execution.ray_pool`) add retries on a dead worker and rollout time-outs.
+:mod:`f3l_cli.execution.ray_pool`) add retries on a dead worker and rollout time-outs; what a
+local worker process runs is in :mod:`f3l_cli.execution.worker`. Imports inside the subpackage
+point one way: this module chooses a pool (imports it when asked for one), ``ray_pool`` builds on
+``pool``, ``pool`` on ``worker``, and none of them imports this module.
 """
 
 from __future__ import annotations
 
-import os
-import signal
-import threading
-import time
 from concurrent.futures import Future
 
 from f3l_cli.tasks.registry import TaskRef
@@ -68,36 +67,3 @@ def make_executor(ref: TaskRef, workers: int | None = None, kind: str = "local",
         return SerialExecutor(ref)
     from f3l_cli.execution.pool import ProcessExecutor
     return ProcessExecutor(ref, workers, prefetch=not stoppable)
-
-
-# -- the worker side of the local pool (kept here: pools started by earlier versions call them) --
-_WORKER_TASK = None
-
-
-def _init_worker(ref: TaskRef, parent: int) -> None:
-    # Ctrl-C is the parent's to handle: it checkpoints and tells the workers to stop.
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    threading.Thread(target=_exit_with, args=(parent,), daemon=True).start()
-    global _WORKER_TASK
-    _WORKER_TASK = ref.build()
-
-
-def _exit_with(parent: int) -> None:
-    """A parent killed with -9 cannot stop its workers; they notice and stop themselves."""
-    while True:
-        time.sleep(0.5)
-        try:
-            os.kill(parent, 0)
-        except ProcessLookupError:
-            os._exit(0)
-        except PermissionError:  # the pid was reused by someone else's process
-            os._exit(0)
-
-
-def _run(state, params, seed: Seed | None = None) -> Outcome:
-    return evaluate(_WORKER_TASK, state, params, seed)
-
-
-def _ready() -> int:
-    """A fresh worker's first call: it has started and built its task."""
-    return os.getpid()

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from typing import Callable
 
 from f3l_cli.errors import F3lError
-from f3l_cli.execution.executor import _init_worker, _ready, _run
+from f3l_cli.execution.worker import _init_worker, _ready, _run
 from f3l_cli.tasks.registry import TaskRef
 from f3l_cli.tasks.rollout import Outcome, Seed
 

@@ -1,7 +1,8 @@
 """The DARwIn-OP simulation: robot, servos, CPG controller, feedback, terrain, episode and cost.
 
-Only the simulation facade touches a physics engine: `simulation` (the verbs and readings),
-`pybullet_sim` with `world` and `robot` (PyBullet), `mujoco_sim` (MuJoCo). The walker
-(controller, feedback, servo, noise), terrain and cost are plain Python and NumPy, so they can be
-tested (and reasoned about) without a simulator, and do not know which engine runs.
+Only the simulation facade touches a physics engine: `simulation` (the verbs), `readings` (the
+records they read and `SimulationError`), `pybullet_sim` with `world` and `robot` (PyBullet),
+`mujoco_sim` (MuJoCo). The walker (controller, feedback, servo, noise), terrain and cost are plain
+Python and NumPy, so they can be tested (and reasoned about) without a simulator, and do not know
+which engine runs.
 """

@@ -20,7 +20,7 @@ from f3l_cli.errors import InputError
 from f3l_cli.sim import cost, terrain
 from f3l_cli.sim.feedback import PadForces
 from f3l_cli.sim.model import GROUND_CLEARANCE, MJCF_FULL, MJCF_RIGID_UPPER, PAD_HALF_HEIGHT, PAD_ORDER
-from f3l_cli.sim.simulation import Imu, Sensed, SimulationError
+from f3l_cli.sim.readings import Imu, Sensed, SimulationError
 
 _log = logging.getLogger(__name__)
 # MuJoCo's own warning handler prints and appends to MUJOCO_LOG.TXT in the working directory; here

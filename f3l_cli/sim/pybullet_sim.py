@@ -9,8 +9,8 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from f3l_cli.sim import cost, terrain, world
+from f3l_cli.sim.readings import Sensed, SimulationError
 from f3l_cli.sim.robot import Robot
-from f3l_cli.sim.simulation import Sensed, SimulationError
 from f3l_cli.sim.world import pybullet as p
 
 

@@ -13,7 +13,7 @@ import numpy as np
 
 from f3l_cli.sim.feedback import PadForces
 from f3l_cli.sim.model import FRICTION, GROUND_CLEARANCE, PAD_HALF_HEIGHT, PAD_ORDER, URDF_FULL, URDF_RIGID_UPPER
-from f3l_cli.sim.simulation import Imu
+from f3l_cli.sim.readings import Imu
 from f3l_cli.sim.world import pybullet as p
 from f3l_cli.sim.world import quiet
 

@@ -13,50 +13,24 @@ An episode talks to the robot through five verbs and never imports an engine:
 - `sense()`: what the robot's sensors and the fall rule read, as a `Sensed` record.
 
 `link_transforms()` and `link_position(link)` serve telemetry and tests. `open_simulation(engine)`
-gives the process's simulation for an engine, importing the engine only then.
+gives the process's simulation for an engine, importing the engine only then. The records it
+reads (`Sensed`, `Imu`) and `SimulationError` are defined in `readings`, which the engines import
+instead of this module (imports inside `sim` point one way); they are importable from here too.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import NamedTuple, Protocol
+from typing import Protocol
 
 import numpy as np
 
-from f3l_cli.errors import F3lError, InputError
-from f3l_cli.sim.feedback import PadForces
+from f3l_cli.errors import InputError
+from f3l_cli.sim.readings import Imu, Sensed, SimulationError
+
+__all__ = ["ENGINES", "Imu", "Sensed", "Simulation", "SimulationError", "check_engine", "open_simulation"]
 
 ENGINES = ("pybullet", "mujoco")
-
-
-class SimulationError(F3lError):
-    """The physics state diverged (non-finite, or the engine gave up on it): no cost exists."""
-
-
-class Imu(NamedTuple):
-    """Torso orientation (roll, pitch, yaw; rad) and angular velocity (rad/s, world frame)."""
-
-    rpy: np.ndarray
-    angular_velocity: np.ndarray
-
-    @property
-    def heading(self) -> float:
-        return float(self.rpy[2])
-
-    @property
-    def heading_rate(self) -> float:
-        return float(self.angular_velocity[2])
-
-
-class Sensed(NamedTuple):
-    """One control step's reading of the robot (a named tuple: built every 8 ms)."""
-
-    joint_angles: np.ndarray  # rad, `joint_names` order
-    torso_pos: np.ndarray     # torso link origin (m), world frame
-    torso_orn: np.ndarray     # its orientation, quaternion (x, y, z, w)
-    imu: Imu
-    pads: PadForces
-    tilt: float               # rad between the torso's z axis and the ground normal
 
 
 class Simulation(Protocol):

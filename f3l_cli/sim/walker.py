@@ -19,7 +19,7 @@ from f3l_cli.sim.defaults import DEFAULTS
 from f3l_cli.sim.episode_config import EpisodeConfig
 from f3l_cli.sim.feedback import PadForces
 from f3l_cli.sim.joint_map import servo_targets
-from f3l_cli.sim.simulation import Sensed
+from f3l_cli.sim.readings import Sensed
 
 START_S = 2.0  # the motions' amplitude ramps from 0 to 1 over the gait's first seconds
 ADAPT_STEPS = 15  # control steps (0.12 s) between queries of an adapting policy

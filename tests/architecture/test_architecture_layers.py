@@ -1,7 +1,10 @@
 """The package's layers point one way (docs/architecture.md): a module imports only from its own
 subpackage or from a lower layer, so no two subpackages import each other, and the framework
 (`f3l`) can be read, used and tested without run directories, recordings, executors or the
-command line. Every import counts, also one inside a function."""
+command line. Every import counts, also one inside a function. Inside a subpackage, the
+arrows between its modules point one way too: no import circle (module level, inside a function
+or under `TYPE_CHECKING`, all alike; only the implicit import of a module's parent package does
+not count)."""
 
 from __future__ import annotations
 
@@ -63,6 +66,67 @@ def upward(package: Path = PACKAGE) -> list[str]:
     return wrong
 
 
+def module_name(path: Path, package: Path = PACKAGE) -> str:
+    """f3l_cli.sim.pybullet_sim for .../f3l_cli/sim/pybullet_sim.py; a package by its __init__."""
+    parts = ("f3l_cli",) + path.relative_to(package).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def module_imports(package: Path = PACKAGE) -> dict[str, set[str]]:
+    """Each module of the package and the package's modules it imports (`from P import m`, m a
+    module of P, imports m; a name that is not a module imports P)."""
+    paths = {module_name(p, package): p for p in sorted(package.rglob("*.py"))}
+    graph: dict[str, set[str]] = {}
+    for name, path in paths.items():
+        out = set()
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Import):
+                out |= {a.name for a in node.names if a.name in paths}
+            elif isinstance(node, ast.ImportFrom) and node.module:
+                for a in node.names:
+                    full = f"{node.module}.{a.name}"
+                    if full in paths or node.module in paths:
+                        out.add(full if full in paths else node.module)
+        graph[name] = out - {name}
+    return graph
+
+
+def circles(package: Path = PACKAGE) -> list[list[str]]:
+    """The import circles among the modules of one subpackage (its __init__ included), each as
+    the modules on it, found as the strongly connected components of the import graph."""
+    graph = module_imports(package)
+
+    def room(module: str) -> str:
+        return module.split(".")[1] if module.count(".") else ""
+
+    inside = {m: {t for t in ts if room(t) == room(m) and t.count(".") and m.count(".")} for m, ts in graph.items()}
+    order, low, stack, found = {}, {}, [], []
+
+    def visit(m: str) -> None:  # Tarjan
+        order[m] = low[m] = len(order)
+        stack.append(m)
+        for t in sorted(inside[m]):
+            if t not in order:
+                visit(t)
+                low[m] = min(low[m], low[t])
+            elif t in stack:
+                low[m] = min(low[m], order[t])
+        if low[m] == order[m]:
+            component = []
+            while True:
+                t = stack.pop()
+                component.append(t)
+                if t == m:
+                    break
+            if len(component) > 1:
+                found.append(sorted(component))
+
+    for m in sorted(inside):
+        if m not in order:
+            visit(m)
+    return found
+
+
 def test_every_subpackage_has_a_layer():
     found = {owner(p.relative_to(PACKAGE).parts) for p in PACKAGE.rglob("*.py")}
     assert found <= set(LAYERS), f"give these a layer in this test: {sorted(found - set(LAYERS))}"
@@ -71,6 +135,12 @@ def test_every_subpackage_has_a_layer():
 def test_imports_point_down():
     wrong = upward()
     assert not wrong, "imports that run up or sideways:\n" + "\n".join(wrong)
+
+
+def test_no_import_circle_inside_a_subpackage():
+    found = circles()
+    assert not found, "import circles (move the shared types into a module of their own):\n" + "\n".join(
+        " <-> ".join(c) for c in found)
 
 
 def test_crkr_imports_only_the_bottom_layer():
@@ -94,3 +164,19 @@ def test_the_check_finds_upward_and_sideways_imports(tmp_path):
     found = upward(tmp_path)
     assert len(found) == 2
     assert "f3l_cli.runs.rundir" in found[1] and "f3l_cli.f3l" in found[0]
+
+
+def test_the_check_finds_circles_inside_a_subpackage(tmp_path):
+    """On a made-up package: a facade whose factory imports an engine (inside a function) that
+    imports the facade's types is a circle; with the types in a module of their own it is not,
+    and neither are imports between subpackages or of a package's own __init__."""
+    sim = tmp_path / "sim"
+    sim.mkdir()
+    (sim / "__init__.py").write_text("")
+    (sim / "facade.py").write_text("from f3l_cli.sim import readings\ndef open():\n    from f3l_cli.sim.engine import E\n")
+    (sim / "engine.py").write_text("from f3l_cli.sim.facade import Sensed\nimport f3l_cli.sim\n")
+    (tmp_path / "tasks.py").write_text("import f3l_cli.sim.facade\n")
+    assert circles(tmp_path) == [["f3l_cli.sim.engine", "f3l_cli.sim.facade"]]
+    (sim / "engine.py").write_text("from f3l_cli.sim.readings import Sensed\nimport f3l_cli.sim\n")
+    (sim / "readings.py").write_text("import f3l_cli.tasks\n")
+    assert circles(tmp_path) == []
