@@ -40,7 +40,7 @@ APPENDIX_A = MappingProxyType({
 # name -> (value used in PyBullet, short reason); the measurements behind each are in the comment.
 RETUNES: MappingProxyType = MappingProxyType({
     # Our pads read newtons; Appendix A's η are per Webots sensor unit. Scaled per newton
-    # (benchmarks/darwin_retune_eta.py, five slopes, 20 s fade + 10 s hold): ×1 and ×10 change
+    # (benchmarks/research/darwin_retune_eta.py, five slopes, 20 s fade + 10 s hold): ×1 and ×10 change
     # the costs by < 0.1; ×102 (grams-force) falls on 0.04 rad uphill at 15 s, pushing the already
     # back-loaded stance (−8.6 N front−back without feedback) further back (−14.4 N); ×30 never
     # fell and lowered the lateral-slope costs (2.45, 2.35 against 2.67, 2.42 without).

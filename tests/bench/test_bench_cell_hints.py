@@ -1,4 +1,4 @@
-"""benchmarks/cell_hints.py: the winner at each cell and hints that make the whole mix that gait."""
+"""benchmarks/research/cell_hints.py: the winner at each cell and hints that make the whole mix that gait."""
 
 import json
 import subprocess
@@ -29,7 +29,7 @@ def record(path, policy, walks, primitives=None, base=None):
 def cell_hints(tmp_path, *candidates, otherwise="learned", units=",".join(UNITS), checks=(), rule=()):
     out = tmp_path / "hints.yaml"
     proc = subprocess.run(
-        [sys.executable, str(ROOT / "benchmarks" / "cell_hints.py"), "--policy", str(POLICY),
+        [sys.executable, str(ROOT / "benchmarks" / "research" / "cell_hints.py"), "--policy", str(POLICY),
          "--fixed", ",".join(FIXED), "--units", units, *[f"--candidate={c}" for c in candidates],
          *[f"--check={c}" for c in checks], *rule,
          "--otherwise", otherwise, "--grid=-0.16:0.16:3", "--cost", "1e-05", "--out", str(out)],

@@ -1,7 +1,7 @@
 """The ankle-feedback gain retune: Appendix A's η_pitch, η_roll times a scale per newton of pad
 force, on five slopes (20 s fade + 10 s hold), against no ankle feedback.
 
-Usage: python benchmarks/darwin_retune_eta.py
+Usage: python benchmarks/research/darwin_retune_eta.py
 Writes runs/darwin_retune_eta.json and prints a Markdown table (cost; F = fell) with each
 scale's mean front−back pad force (N) over the flat episode after its first 2 s.
 """

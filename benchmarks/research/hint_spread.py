@@ -2,7 +2,7 @@
 of the hints, γ̄(s) = k(s, S)ᵀ (K(S) + λ diag(c))⁻¹ Γ (the CrKR mean before any rollout), at
 several kernel widths and hint costs (docs/darwin_learning.md, section 9).
 
-    .venv/bin/python benchmarks/hint_spread.py learning_structures/darwin_slopes_quick.yaml \\
+    .venv/bin/python benchmarks/research/hint_spread.py learning_structures/darwin_slopes_quick.yaml \\
         --step 5.1 --primitive omniA --kernel 0.02 0.06 --cost 0.0005 0.002
 
 Prints, per (kernel, cost), the largest error over the hinted cells of each parameter as a share
@@ -59,7 +59,7 @@ def main() -> None:
         mean = K @ np.linalg.solve(K + args.lam * c * np.eye(len(S)), Y)
         print(f"| {sd:g} | {c:g} | " + errors(mean - Y, scale))
     if args.policy is not None:
-        sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+        sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
         from f3l_cli.f3l.policy import Policy
         policy = Policy.load(args.policy)
         learned = next((p for p in policy.primitives if p.name == args.primitive), None)

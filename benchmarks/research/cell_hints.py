@@ -14,7 +14,7 @@ the table is followed by a line naming it: walk it too, and run this again. An o
 at a cell is the winner's value of the unit's parameters minus what the fixed primitives give
 there, so that the whole mix at the cell is the winning gait.
 
-    .venv/bin/python benchmarks/cell_hints.py --policy P --fixed frontalA,frontalB,lateralA,lateralB \\
+    .venv/bin/python benchmarks/research/cell_hints.py --policy P --fixed frontalA,frontalB,lateralA,lateralB \\
         --units omniA,omniB,omniC,omniD --candidate learned=A.json --candidate defaults=B.json \\
         --otherwise learned --cost 0.0001 --out hints.yaml [--check learned=C.json]
 
@@ -33,7 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 from f3l_cli.f3l.policy import Policy  # noqa: E402
 
 

@@ -5,7 +5,7 @@ Runs a short darwin_slopes structure with ``--workers 2`` as a subprocess of the
 ``--pythonpath`` (a checkout; default this one) and reports the parent's CPU seconds (user +
 system, from /proc) over its wall time. Compare two checkouts in one invocation:
 
-    .venv/bin/python benchmarks/runner_cpu.py --checkout . --checkout /path/to/old/checkout
+    .venv/bin/python benchmarks/research/runner_cpu.py --checkout . --checkout /path/to/old/checkout
 
 Rollouts are 10 s episodes (7 s fade + 3 s hold) over the uphill range, where falls make the
 two rollouts of a batch end at different times.
@@ -21,7 +21,7 @@ import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 STRUCTURE = """
 name: runner-cpu
 seed: 4
