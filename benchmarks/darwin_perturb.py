@@ -1,5 +1,5 @@
 """How the DARwIn-OP's cost answers to perturbed gait parameters: repeatability, exploration and
-episode length (docs/darwin_learning.md, experiments 1-3).
+episode length (docs/notebook/, experiments 1-3).
 
 For each state and each standard deviation σ (degrees), draws ``--samples`` Gaussian
 perturbations of one parameter group (a thesis primitive's parameters) around the defaults (or a

@@ -1,5 +1,5 @@
 """A grid scan of gait parameters at given slopes: is there a gait that walks there, and which
-parameters matter? (docs/darwin_learning.md, experiment 4.)
+parameters matter? (docs/notebook/, experiment 4.)
 
 Every combination of the ``--grid NAME=v1,v2,...`` values (absolute targets; the other
 parameters at their defaults, or at ``--base NAME=VALUE``) is walked at every ``--state`` for

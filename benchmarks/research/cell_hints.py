@@ -1,5 +1,5 @@
 """Hints that make the omni steps of a quick structure walk one chosen gait at each cell of the
-evaluation grid (docs/darwin_learning.md, sections 11-13).
+evaluation grid: the cell-search oracle of docs/darwin_learning.md (docs/notebook/, sections 11-14).
 
 Each ``--candidate NAME=JSON`` is one gait measured by `darwin_perturb.py` (nudged walks at some
 cells): the defaults when the JSON names no policy, else ``--policy``'s gait (only the primitives

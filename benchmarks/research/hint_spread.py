@@ -1,6 +1,6 @@
 """How far a step's hints alone put each hinted cell from its own value: kernel ridge regression
 of the hints, γ̄(s) = k(s, S)ᵀ (K(S) + λ diag(c))⁻¹ Γ (the CrKR mean before any rollout), at
-several kernel widths and hint costs (docs/darwin_learning.md, section 9).
+several kernel widths and hint costs (docs/notebook/, section 9).
 
     .venv/bin/python benchmarks/research/hint_spread.py learning_structures/darwin_slopes_quick.yaml \\
         --step 5.1 --primitive omniA --kernel 0.02 0.06 --cost 0.0005 0.002

@@ -33,7 +33,7 @@ def test_robot_structures_follow_figs_5_9_to_5_12(name):
 
 def test_the_shipped_policy_was_learned_by_the_shipped_quick_structure():
     """The committed policy is regenerated whenever its structure changes (docs/darwin_learning.md
-    section 11 has the command): it must carry the structure's current text and all 8 primitives."""
+    has the commands): it must carry the structure's current text and all 8 primitives."""
     from f3l_cli.f3l.policy import Policy
     root = Path(__file__).parents[2]
     policy = Policy.load(root / "learning_structures" / "policies" / "darwin_slopes_quick.npz")
