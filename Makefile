@@ -11,7 +11,7 @@ $(VENV)/.installed: pyproject.toml
 	$(VENV)/bin/python -m pip install -q -e '.[dev,ray]'
 	touch $@
 
-.PHONY: setup test test-thorough lint demo bench
+.PHONY: setup test test-thorough lint docs demo bench
 setup: $(VENV)/.installed
 
 # One pytest worker per core; a test file stays on one worker (its module fixtures are built once).
@@ -27,6 +27,13 @@ test-thorough: $(VENV)/.installed
 lint: $(VENV)/.installed
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/mypy
+
+# The API reference of the f3l_cli package from its docstrings (pdoc: it imports the package and reads
+# the docstrings and type hints as they are, no configuration) into docs/api/ (git-ignored); any
+# warning fails it (-W error). PDOC_ALLOW_EXEC=1: importing mujoco runs glfw's version check in a subprocess.
+docs: $(VENV)/.installed
+	rm -rf docs/api
+	PDOC_ALLOW_EXEC=1 $(VENV)/bin/python -W error -m pdoc f3l_cli -o docs/api
 
 demo: $(VENV)/.installed
 	scripts/demo.sh

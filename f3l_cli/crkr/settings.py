@@ -27,7 +27,20 @@ def describe_validation_error(exc: ValidationError, prefix: str = "") -> str:
 
 
 class UnitSettings(BaseModel):
-    """Fixed strategy parameters of a CrKR++ unit; the evolving state lives on the unit."""
+    """Fixed strategy parameters of a CrKR++ unit; the evolving state lives on the unit.
+
+    Built from the thesis' camelCase names (``lambda`` too), read back as snake_case attributes;
+    every field not given keeps its documented default:
+
+    >>> from f3l_cli.crkr import UnitSettings
+    >>> s = UnitSettings(numberStateVariables=2, **{"lambda": 0.7}, kernelStdDev=0.35)
+    >>> s.number_state_variables, s.lambda_, s.kernel_std_dev, s.rollouts_per_run
+    (2, 0.7, 0.35, 300)
+    >>> UnitSettings(kernelStd=0.3)
+    Traceback (most recent call last):
+    ...
+    f3l_cli.errors.SettingsError: kernelStd: unknown setting (check the spelling against the thesis' names)
+    """
 
     model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True)
 

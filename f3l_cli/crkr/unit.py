@@ -322,7 +322,25 @@ class _Block:
 
 
 class CrKRPlusPlus:
-    """A CrKR++ unit: ask it for a residual with ``sample``, tell it the cost with ``train``."""
+    """A CrKR++ unit: ask it for a residual with ``sample``, tell it the cost with ``train``.
+
+    Learning γ(s) = 2 s on s ∈ [-1, 1] from costs alone (the cost is lowest, 1, on the line):
+
+    >>> import numpy as np
+    >>> from f3l_cli.crkr import CrKRPlusPlus, UnitSettings
+    >>> settings = UnitSettings(numberStateVariables=1, numberMetaParameters=1, **{"lambda": 0.1},
+    ...                         kernelStdDev=0.3, rolloutsPerRun=100, minimumVariance=1e-3, standardizePoolSize=0)
+    >>> unit, states = CrKRPlusPlus(settings, seed=0), np.random.default_rng(1)
+    >>> for _ in range(400):
+    ...     state = states.uniform(-1, 1, 1)
+    ...     residual = unit.sample(state)                          # drawn around the current round's mean
+    ...     executed = unit.accumulated_mean(state)[0] + residual  # the parameters the rollout runs
+    ...     result = unit.train(state, residual, float(np.exp(5 * (executed[0] - 2 * state[0]) ** 2)))
+    >>> result.accepted
+    True
+    >>> bool(np.abs(unit.mean([[-0.5], [0.0], [0.5]])[:, 0] - [-1, 0, 1]).max() < 0.1)
+    True
+    """
 
     kind = "crkr++"
     splits = True

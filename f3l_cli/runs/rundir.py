@@ -19,8 +19,8 @@ Every file is written to a temporary name and renamed, so a kill at any moment l
 the old or the new version. Nothing is pickled.
 """
 
-from __future__ import annotations
-
+# No `from __future__ import annotations` here: the API reference (pdoc) reads a NamedTuple's
+# field types from its generated __new__, which cannot resolve them as strings.
 import datetime as _dt
 import fcntl
 import json

@@ -5,8 +5,8 @@ They live apart from the facade so that imports inside `sim` point one way: the 
 imports the engines, and the engines import only these records, never the facade.
 """
 
-from __future__ import annotations
-
+# No `from __future__ import annotations` here: the API reference (pdoc) reads a NamedTuple's
+# field types from its generated __new__, which cannot resolve them as strings.
 from typing import NamedTuple
 
 import numpy as np

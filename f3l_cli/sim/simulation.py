@@ -26,9 +26,9 @@ from typing import Protocol
 import numpy as np
 
 from f3l_cli.errors import InputError
-from f3l_cli.sim.readings import Imu, Sensed, SimulationError
-
-__all__ = ["ENGINES", "Imu", "Sensed", "Simulation", "SimulationError", "check_engine", "open_simulation"]
+from f3l_cli.sim.readings import Imu as Imu  # re-exported (`as`): their home is readings
+from f3l_cli.sim.readings import Sensed as Sensed
+from f3l_cli.sim.readings import SimulationError as SimulationError
 
 ENGINES = ("pybullet", "mujoco")
 

@@ -42,6 +42,27 @@ from f3l_cli.errors import TaskError
 
 
 class Task(Protocol):
+    """What the framework asks of a task: the states and parameters it declares, and a cost.
+
+    A user's task needs no base class, only these names; ``check_task_class`` refuses one that
+    lacks them, saying what is missing:
+
+    >>> import numpy as np
+    >>> from f3l_cli.tasks.protocol import check_task_class
+    >>> class Reach:
+    ...     state_space = {"target": (-1.0, 1.0)}
+    ...     parameters = {"position": 0.0}
+    ...     def cost(self, state, params):          # params: absolute, in the declared order
+    ...         return 1.0 + float((params[0] - state[0]) ** 2)
+    >>> check_task_class(Reach, "Reach")             # silent: the class follows the protocol
+    >>> Reach().cost(np.array([0.5]), np.array([0.5]))
+    1.0
+    >>> check_task_class(type("NoCost", (), {"state_space": {"s": (0, 1)}, "parameters": {"p": 0.0}}), "NoCost")
+    Traceback (most recent call last):
+    ...
+    f3l_cli.errors.TaskError: task NoCost: needs a method cost(state, params) -> float
+    """
+
     state_space: dict[str, tuple[float, float]]
     parameters: dict[str, float]
 
