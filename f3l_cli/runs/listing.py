@@ -72,8 +72,10 @@ def _newest_evaluation(path: Path) -> dict | None:
         except (OSError, ValueError):
             continue
         if newest is None or str(report.get("evaluated")) > str(newest["evaluated"]):
+            # reports written before 2026-12-15 (74cceec) name the defaults' mean baseline_mean_cost
+            default = report.get("default_mean_cost", report.get("baseline_mean_cost"))
             newest = {"folder": str(grid.parent), "evaluated": report.get("evaluated"),
-                      "mean_cost": report.get("mean_cost"), "default_mean_cost": report.get("default_mean_cost")}
+                      "mean_cost": report.get("mean_cost"), "default_mean_cost": default}
     return newest
 
 
