@@ -61,11 +61,10 @@ def test_a_path_that_exists_wins_over_a_name(tmp_path):
     assert done.stdout.startswith("synthetic_robot: ok") and "task triangular" in done.stdout
 
 
-def test_an_unknown_name_is_one_error_line_that_lists_the_shipped_names(tmp_path):
+def test_an_unknown_name_is_one_error_line_that_lists_the_shipped_names(tmp_path, one_error_line):
     done = f3l("run", "synthetic_robto", cwd=tmp_path)
-    assert done.returncode == 2 and "Traceback" not in done.stderr
-    assert done.stderr.startswith("error: synthetic_robto: no such file, nor a shipped structure")
-    assert len(done.stderr.splitlines()) == 1 and all(name in done.stderr for name in SHIPPED)
+    line = one_error_line(done, "synthetic_robto: no such file, nor a shipped structure", *SHIPPED)
+    assert done.returncode == 2 and done.stderr.splitlines() == [line]
     assert list(tmp_path.iterdir()) == []  # no run directory
 
 

@@ -146,8 +146,7 @@ def test_a_walk_killed_mid_way_keeps_a_readable_recording(tmp_path):
     (["--s-frontal", "2"], "within ±1"), (["--heading-goal", "a:b"], "--heading-goal"),
     (["--physics-hz", "300"], "multiple of 125"), (["--json", "missing/dir/x.json"], "does not exist"),
     (["--servo-noise", "-0.1"], "standard deviation")])
-def test_user_mistakes_give_one_error_line_and_no_traceback(args, message, tmp_path):
+def test_user_mistakes_give_one_error_line_and_no_traceback(args, message, tmp_path, one_error_line):
     done = f3l("walk", "--duration", "1", *args, cwd=tmp_path)
-    assert done.returncode != 0
-    assert message in done.stderr and "Traceback" not in done.stderr
+    one_error_line(done, message)
     assert done.stdout == ""
