@@ -11,13 +11,21 @@ $(VENV)/.installed: pyproject.toml
 	$(VENV)/bin/python -m pip install -q -e '.[dev,ray]'
 	touch $@
 
-.PHONY: setup test test-thorough lint docs demo bench
+.PHONY: setup test test-thorough test-portable lint docs demo bench
 setup: $(VENV)/.installed
 
 # One pytest worker per core; a test file stays on one worker (its module fixtures are built once).
 PYTEST := $(VENV)/bin/python -m pytest -q -n auto --dist loadfile
 test: $(VENV)/.installed
 	$(PYTEST)
+
+# The numerics-sensitive tests again with OpenBLAS forced to other kernels (another CPU's rounding):
+# a test that holds only on the CPU it was recorded on fails here. The PyBullet episode pinned bit
+# for bit (tests/sim/test_sim_pybullet_pinned.py) is not portable yet: it waits for its tolerance form.
+PORTABLE := tests/execution/test_execution_golden.py tests/crkr tests/bench/test_bench_chapter3.py \
+	tests/bench/test_bench_peers.py tests/f3l/test_f3l_search.py tests/sim/test_sim_mujoco.py
+test-portable: $(VENV)/.installed
+	OPENBLAS_CORETYPE=Prescott $(PYTEST) $(PORTABLE)
 
 # The checks the default suite makes once, at more moments, engines and executors (kill/resume, Ray, MuJoCo)
 test-thorough: $(VENV)/.installed

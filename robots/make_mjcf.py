@@ -31,10 +31,11 @@ from scipy.spatial.transform import Rotation
 # Velocity servo gain (N·m per rad/s): the torque the servo applies per rad/s of velocity error,
 # up to the 2.5 N·m limit (integrated implicitly, so stiff is stable). Every walking check passes
 # from 10 to 30, but with 0.5° of servo noise (0.035 rad/s of velocity target per control step,
-# so kv × 0.035 N·m of torque jitter) the gait falls on flat ground in 6 of 6 50 s walks at 30
-# and 9 of 10 at 25, in none of 10 at 20 and of 6 at 15 and 10; at 0.74° 15 still walks 6 of 6,
-# 20 falls in 6. 15 keeps that margin and walks flat ground 5.85 m in 100 s (30: 6.13 m, PyBullet
-# 6.17 m); 3 walked 2.96 m and fell on −0.02 uphill, 100 fell on three of the gentle slopes.
+# so kv × 0.035 N·m of torque jitter) the gait falls on flat ground in 10 of 10 50 s walks at 30
+# and 9 of 10 at 25, in none at 20, 15 or 10; at 0.75° 20 falls in 10 of 10, 15 in none
+# (benchmarks/mujoco_servo_noise.py). 15 keeps that margin and walks flat ground 5.85 m in 100 s
+# (30: 6.13 m, PyBullet 6.17 m); 3 walked 2.96 m and fell on −0.02 uphill, 100 fell on three of
+# the gentle slopes.
 VELOCITY_GAIN = 15.0
 # Joint armature (kg·m²): the servo's rotor inertia seen through its 193:1 gear (an assumption:
 # 0.01 is a rotor of 2.7e-7 kg·m², small coreless-motor class). Without it the light links
