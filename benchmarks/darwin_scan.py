@@ -15,13 +15,13 @@ With ``--policy POLICY`` the base at each state is what the policy gives there, 
 ``--scale NAME,NAME=f1,f2,...`` multiplies the policy's offsets from the defaults for the named
 parameters by each factor (how much of a primitive's change a slope wants):
 
-    .venv/bin/python benchmarks/darwin_scan.py --policy learning_structures/policies/darwin_slopes_quick.npz \\
+    .venv/bin/python benchmarks/darwin_scan.py --policy benchmarks/oracle/darwin_slopes_quick.npz \\
         --state=-0.12,0.08 --episode 33.5+16.5 --scale O_hPitch,O_kPitch,O_aPitch=0,0.5,1
 
 ``--primitives A,B,...`` walks only those of the policy's primitives (the mix a later step of its
 structure starts from, say; also in darwin_perturb.py):
 
-    .venv/bin/python benchmarks/darwin_scan.py --policy learning_structures/policies/darwin_slopes_quick.npz \
+    .venv/bin/python benchmarks/darwin_scan.py --policy benchmarks/oracle/darwin_slopes_quick.npz \
         --primitives frontalA,frontalB,lateralA,lateralB --state=-0.16,0.08 --episode 33.5+16.5 \
         --scale O_hPitch,O_kPitch,O_aPitch=0,1
 

@@ -1,20 +1,21 @@
 #!/usr/bin/env bash
-# The main job of `make demo`: the DARwIn-OP with its default gait against the policy the quick
-# structure learned (learning_structures/policies/darwin_slopes_quick.npz), on the steepest uphill
-# and a steep lateral slope; then the robot-shaped F3L structure learned and evaluated on the
+# The main job of `make demo`: the DARwIn-OP on MuJoCo with its default gait against the policy
+# darwin_slopes_mujoco.yaml learned by itself (learning_structures/policies/darwin_slopes_mujoco.npz),
+# on the steepest uphill and a steep lateral slope, under the 0.5 deg of servo and IMU noise it
+# was trained and judged with; then the robot-shaped F3L structure learned and evaluated on the
 # synthetic task, and a short chapter-3 run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
 f3l=.venv/bin/f3l
 out=runs/demo
-policy=learning_structures/policies/darwin_slopes_quick.npz
+policy=learning_structures/policies/darwin_slopes_mujoco.npz
 mkdir -p "$out"
 
-echo "== 1. DARwIn-OP: defaults vs the learned policy, the thesis' episode (67 s fade + 33 s hold)" >&2
+echo "== 1. DARwIn-OP (MuJoCo, 0.5 deg servo and IMU noise): defaults vs the learned policy, the thesis' episode (67 s fade + 33 s hold)" >&2
 walk() {  # name, slope options: both walks of one slope, plot side by side, JSON, MCAP of the policy's walk
   local name=$1; shift
-  $f3l walk --policy "$policy" --compare "$@" --plot "$out/$name.png" --json "$out/$name.json" \
+  $f3l walk --policy "$policy" --compare --servo-noise 0.0087 --imu-noise 0.0087 --noise-seed 1 "$@" --plot "$out/$name.png" --json "$out/$name.json" \
     --record "$out/$name.mcap" > /dev/null 2> "$out/$name.log"
 }
 walk uphill --s-frontal -0.16 &

@@ -2,7 +2,7 @@
 of the hints, γ̄(s) = k(s, S)ᵀ (K(S) + λ diag(c))⁻¹ Γ (the CrKR mean before any rollout), at
 several kernel widths and hint costs (docs/notebook/, section 9).
 
-    .venv/bin/python benchmarks/research/hint_spread.py learning_structures/darwin_slopes_quick.yaml \\
+    .venv/bin/python benchmarks/research/hint_spread.py benchmarks/oracle/darwin_slopes_quick.yaml \\
         --step 5.1 --primitive omniA --kernel 0.02 0.06 --cost 0.0005 0.002
 
 Prints, per (kernel, cost), the largest error over the hinted cells of each parameter as a share

@@ -29,18 +29,20 @@ VERSION = 1
 class Policy:
     """γ(state) = defaults + combine(primitives(state)), over the structure's names.
 
-    The shipped policy of ``darwin_slopes_quick`` (``f3l export``'s file), queried on the steepest
-    uphill: the hip leans 38° further than the default -25°, the balancing amplitudes rise to
-    (28, 24) from 14:
+    The shipped policy of ``darwin_slopes_mujoco`` (``f3l export``'s file, learned on MuJoCo),
+    queried on the steepest uphill: the hip flexes to -32° from the default -25°, the ankle pitch
+    rises to 30° from 20°:
 
     >>> from importlib.resources import files
     >>> from f3l_cli.f3l.policy import Policy
-    >>> policy = Policy.load(files("f3l_cli.learning_structures.policies") / "darwin_slopes_quick.npz")
+    >>> policy = Policy.load(files("f3l_cli.learning_structures.policies") / "darwin_slopes_mujoco.npz")
     >>> policy.performer, policy.states, len(policy.parameters), len(policy.primitives)
     ('darwin_slopes', ('s_frontal', 's_lateral'), 12, 8)
+    >>> policy.task_options["engine"]
+    'mujoco'
     >>> up = policy.parameters_at({"s_frontal": -0.16, "s_lateral": 0.0})
-    >>> round(up["O_hPitch"]), round(up["A_balancingLeft"]), round(up["A_balancingRight"])
-    (-63, 28, 24)
+    >>> round(up["O_hPitch"]), round(up["O_aPitch"])
+    (-32, 30)
     >>> policy.absolute([[-0.16, 0.0], [0.0, 0.0]]).shape   # (states, parameters), as the task runs them
     (2, 12)
     >>> policy.parameters_at({"s_frontal": -0.5, "s_lateral": 0.0})

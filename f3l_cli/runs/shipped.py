@@ -1,5 +1,5 @@
 """The learning structures and learned policies that ship with f3l, named instead of a path:
-`f3l run synthetic_robot`, `f3l walk --policy darwin_slopes_quick`.
+`f3l run synthetic_robot`, `f3l walk --policy darwin_slopes_mujoco`.
 
 They are the data packages `f3l_cli.learning_structures` and its `policies` (the top-level
 `learning_structures/` folder of a checkout), so a name finds the same files in a wheel's install

@@ -12,7 +12,7 @@ from f3l_cli.f3l.policy import Policy
 from f3l_cli.f3l.yaml_source import load_text
 
 ROOT = Path(__file__).parents[2]
-POLICY = ROOT / "learning_structures" / "policies" / "darwin_slopes_quick.npz"
+POLICY = ROOT / "benchmarks" / "oracle" / "darwin_slopes_quick.npz"
 FIXED = ["frontalA", "frontalB", "lateralA", "lateralB"]
 UNITS = ["omniA", "omniB", "omniC", "omniD"]
 

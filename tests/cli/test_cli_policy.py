@@ -141,7 +141,7 @@ def test_the_summary_counts_cells_worse_by_each_cost_and_falls():
 def _damaged(tmp_path, how):
     """The shipped policy with its first primitive's first weights removed, cut or poisoned."""
     from f3l_cli.storage import read_npz, write_npz
-    arrays, meta = read_npz(ROOT / "learning_structures" / "policies" / "darwin_slopes_quick.npz")
+    arrays, meta = read_npz(ROOT / "learning_structures" / "policies" / "darwin_slopes_mujoco.npz")
     key = "primitive0/expansion0_weights"
     if how == "missing":
         del arrays[key]
@@ -172,6 +172,6 @@ def test_a_policy_file_with_a_missing_array_wrong_shapes_or_nan_weights_is_named
 
 
 def test_a_state_given_twice_is_refused(one_error_line, tmp_path):
-    out = f3l("policy", "show", "darwin_slopes_quick", "--state", "s_frontal=0.1,s_frontal=0.2", cwd=tmp_path,
+    out = f3l("policy", "show", "darwin_slopes_mujoco", "--state", "s_frontal=0.1,s_frontal=0.2", cwd=tmp_path,
               check=False)  # took the last one without a word
     one_error_line(out, "s_frontal given twice")

@@ -3,6 +3,7 @@ instead of a path, listed by `f3l structures`, found through the installed packa
 editable install, which points at the top-level folders). `.ci/wheel_check` runs the same from
 a wheel."""
 
+import json
 import os
 import subprocess
 import sys
@@ -26,32 +27,38 @@ def test_structures_lists_every_shipped_structure_with_a_description(tmp_path):
     rows = [line.split(maxsplit=1) for line in listing.splitlines()]
     assert [row[0] for row in rows] == SHIPPED
     assert all(len(row) == 2 and len(row[1]) > 20 for row in rows), done.stdout
-    assert learned.startswith("shipped policies") and learned.rstrip().endswith(": darwin_slopes_quick")
+    assert learned.startswith("shipped policies") and learned.rstrip().endswith(": darwin_slopes_mujoco")
 
 
 def test_a_shipped_policy_is_named_instead_of_a_path(tmp_path):
-    by_name = f3l("policy", "show", "darwin_slopes_quick", "--state", "s_frontal=-0.12,s_lateral=0", "--json",
+    by_name = f3l("policy", "show", "darwin_slopes_mujoco", "--state", "s_frontal=-0.12,s_lateral=0", "--json",
                   cwd=tmp_path)
-    by_path = f3l("policy", "show", ROOT / "learning_structures" / "policies" / "darwin_slopes_quick.npz",
+    by_path = f3l("policy", "show", ROOT / "learning_structures" / "policies" / "darwin_slopes_mujoco.npz",
                   "--state", "s_frontal=-0.12,s_lateral=0", "--json", cwd=tmp_path)
     assert by_name.returncode == 0, by_name.stderr
     assert by_name.stdout == by_path.stdout and "O_hPitch" in by_name.stdout
-    unknown = f3l("walk", "--policy", "darwin_slopes_quik", "--duration", "1", cwd=tmp_path)
-    assert unknown.returncode != 0 and "nor a shipped policy (darwin_slopes_quick)" in unknown.stderr
+    walked = f3l("walk", "--policy", "darwin_slopes_mujoco", "--duration", "1", "--fade", "0", cwd=tmp_path)
+    assert walked.returncode == 0, walked.stderr
+    assert json.loads(walked.stdout)["engine"] == "mujoco"  # the engine the policy learned on
+    told = f3l("walk", "--policy", "darwin_slopes_mujoco", "--duration", "1", "--fade", "0", "--engine", "pybullet",
+               cwd=tmp_path)
+    assert json.loads(told.stdout)["engine"] == "pybullet"  # unless told otherwise
+    unknown = f3l("walk", "--policy", "darwin_slopes_mujoc", "--duration", "1", cwd=tmp_path)
+    assert unknown.returncode != 0 and "nor a shipped policy (darwin_slopes_mujoco)" in unknown.stderr
     assert list(tmp_path.iterdir()) == []
     # evaluated by name, its report goes to reports/NAME in the working folder (not into the package)
-    done = f3l("evaluate", "darwin_slopes_quick", "--grid", "s_frontal=0:0:1", "--grid", "s_lateral=0:0:1",
+    done = f3l("evaluate", "darwin_slopes_mujoco", "--grid", "s_frontal=0:0:1", "--grid", "s_lateral=0:0:1",
                "--option", "fade_s=1", "--option", "hold_s=1", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
-    assert (tmp_path / "reports" / "darwin_slopes_quick" / "grid.json").is_file()
+    assert (tmp_path / "reports" / "darwin_slopes_mujoco" / "grid.json").is_file()
 
 
 def test_a_shipped_name_works_outside_the_checkout(tmp_path):
     done = f3l("validate", "synthetic_robot", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     assert done.stdout.startswith(f"{ROOT / 'learning_structures' / 'synthetic_robot.yaml'}: ok")
-    graph = f3l("graph", "darwin_slopes_quick", cwd=tmp_path)
-    assert graph.returncode == 0 and graph.stdout.startswith("structure darwin-slopes-quick"), graph.stderr
+    graph = f3l("graph", "darwin_slopes_mujoco", cwd=tmp_path)
+    assert graph.returncode == 0 and graph.stdout.startswith("structure darwin-slopes-mujoco"), graph.stderr
 
 
 def test_a_path_that_exists_wins_over_a_name(tmp_path):

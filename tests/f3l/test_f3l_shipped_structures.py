@@ -31,19 +31,41 @@ def test_robot_structures_follow_figs_5_9_to_5_12(name):
     assert plan.step("1").ranges[1] == (0.0, 0.0) and plan.step("3").ranges[0] == (0.0, 0.0)
 
 
-def test_the_shipped_policy_was_learned_by_the_shipped_quick_structure():
+def test_the_shipped_policy_was_learned_by_the_shipped_mujoco_structure():
     """The committed policy is regenerated whenever its structure changes (docs/darwin_learning.md
-    has the commands): it must carry the structure's current text and all 8 primitives."""
+    has the command): it must carry the structure's current text and all 8 primitives."""
     from f3l_cli.f3l.policy import Policy
     root = Path(__file__).parents[2]
-    policy = Policy.load(root / "learning_structures" / "policies" / "darwin_slopes_quick.npz")
+    policy = Policy.load(root / "learning_structures" / "policies" / "darwin_slopes_mujoco.npz")
     assert policy.performer == "darwin_slopes" and policy.states == ("s_frontal", "s_lateral")
-    assert policy.source["structure"] == (root / "learning_structures" / "darwin_slopes_quick.yaml").read_text()
+    assert policy.task_options["engine"] == "mujoco"
+    assert policy.source["structure"] == (root / "learning_structures" / "darwin_slopes_mujoco.yaml").read_text()
     assert len(policy.source["fingerprints"]) == 8 and policy.source["overrides"] == []
 
 
+MAX_HINTS = 6  # a person's prior knowledge, not a table searched at the test cells
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=[p.stem for p in SHIPPED])
+def test_a_shipped_structure_carries_at_most_six_hints_per_unit(path):
+    """Searches that shape a shipped policy run inside `f3l run` (a step's ``search:``); hints are
+    prior knowledge only (the cell-search oracle, with 81 per unit, lives in benchmarks/oracle/)."""
+    plan = compile_file(path)
+    for step in plan.learn_steps:
+        for unit in step.learn:
+            count = 0 if unit.hints is None else len(unit.hints[2])
+            assert count <= MAX_HINTS, f"step {step.id} {unit.primitive}: {count} hints"
+
+
+def test_the_hint_rule_refuses_the_cell_search_oracle():
+    plan = compile_file(Path(__file__).parents[2] / "benchmarks" / "oracle" / "darwin_slopes_quick.yaml")
+    counts = [len(u.hints[2]) for s in plan.learn_steps for u in s.learn if u.hints is not None]
+    assert max(counts) == 81 > MAX_HINTS
+
+
 @pytest.mark.parametrize("policy_path, structure_path", [
-    ("learning_structures/policies/darwin_slopes_quick.npz", "learning_structures/darwin_slopes_quick.yaml"),
+    ("learning_structures/policies/darwin_slopes_mujoco.npz", "learning_structures/darwin_slopes_mujoco.yaml"),
+    ("benchmarks/oracle/darwin_slopes_quick.npz", "benchmarks/oracle/darwin_slopes_quick.yaml"),
     ("benchmarks/darwin_pilots/quick_lean.npz", "benchmarks/darwin_pilots/quick_lean.yaml"),
     ("benchmarks/darwin_pilots/quick_bal.npz", "benchmarks/darwin_pilots/quick_bal.yaml"),
     ("benchmarks/darwin_pilots/quick_cells.npz", "benchmarks/darwin_pilots/quick_cells.yaml"),
