@@ -31,10 +31,10 @@ class Search:
     """The candidates, their walks and the winners of one step's search."""
 
     def __init__(self, settings: SearchSettings, points: np.ndarray, dims: list[int],
-                 seed_of: Callable[[int], np.random.SeedSequence], costs: list[list[float]] | None = None):
+                 seed_of: Callable[[int], np.random.SeedSequence]):
         self.settings, self.points, self.dims, self._seed_of = settings, points, dims, seed_of
         #: every candidate's walked costs (a failed walk leaves none), in candidate order
-        self.costs: list[list[float]] = costs if costs is not None else [[] for _ in range(settings.rollouts)]
+        self.costs: list[list[float]] = [[] for _ in range(settings.rollouts)]
 
     # -- the plan: which candidate each search rollout walks ------------------------------------
     def point(self, candidate: int) -> int:

@@ -130,6 +130,13 @@ def test_grid(plan: Plan, step: LearnStep, points: int) -> np.ndarray:
     return np.array(list(itertools.product(*axes)), dtype=float)
 
 
+def _verdict(outcome: Outcome) -> tuple[str | None, bool]:
+    """A rollout's error message, and whether its cost can be learned from (a cost > 0)."""
+    if outcome.cost == 0.0:
+        return "task returned a cost of 0; CrKR learns only from costs > 0", False
+    return outcome.error, outcome.cost is not None
+
+
 class RolloutLoop:
     """The rollout loop of one learning step; all its state is in ``state_dict``."""
 
@@ -263,10 +270,8 @@ class RolloutLoop:
             return self._tell_search(batch, outcomes)
         records = []
         for j, (index, outcome) in enumerate(zip(batch.indices, outcomes)):
-            error, verdicts = outcome.error, {}
-            if outcome.cost == 0.0:
-                error = "task returned a cost of 0; CrKR learns only from costs > 0"
-            if outcome.cost is None or outcome.cost == 0.0:
+            (error, usable), verdicts = _verdict(outcome), {}
+            if not usable:
                 self.failed += 1
                 status = "failed"
             else:
@@ -284,10 +289,7 @@ class RolloutLoop:
     def _tell_search(self, batch: Batch, outcomes: list[Outcome]) -> list[RolloutRecord]:
         records = []
         for index, candidate, outcome in zip(batch.indices, batch.search, outcomes):
-            error = outcome.error
-            if outcome.cost == 0.0:
-                error = "task returned a cost of 0; CrKR learns only from costs > 0"
-            ok = outcome.cost is not None and outcome.cost != 0.0
+            error, ok = _verdict(outcome)
             self.failed += not ok
             self.search.tell(candidate, outcome.cost if ok else None)
             records.append(RolloutRecord(index, outcome.cost, error, "searched" if ok else "failed", {}))
