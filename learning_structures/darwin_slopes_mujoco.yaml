@@ -1,6 +1,7 @@
 # The thesis' learning structure for DARwIn-OP walking on slopes (section 5.3.5, Figs. 5.9-5.12),
 # learned by itself on MuJoCo: no hints from outside, every search inside the run, training
-# under servo and IMU noise. About 1 h 30 min with --workers 2 on this project's 2-core machine:
+# under servo and IMU noise, on the thesis' own 67 + 33 s episode. About 1 h 30 min with
+# --workers 2 on this project's 2-core machine:
 #
 #   f3l run learning_structures/darwin_slopes_mujoco.yaml --workers 2
 #
@@ -11,7 +12,8 @@
 # What differs from the thesis, and why (docs/darwin_learning.md, "Learning by itself"):
 # - steps 1-4, 5.1 and 6.1 start with a search (`search:`): moves drawn uniformly in +-spread
 #   degrees, each walked across a grid of the step's own training states beside the current mix;
-#   each point's best, rechecked, becomes a hint (the thesis' learning with hints, automated);
+#   the current mix and each point's best moves are walked twice more, and the best of them
+#   becomes a hint (the thesis' learning with hints, automated);
 #   CrKR++ alone, with these settings and no search, left the uphill line falling after 842
 #   rollouts (benchmarks/darwin_pilots/mujoco_crkr_alone.yaml);
 # - the search's winners are hints at cost 0.002: with lambda 150 a hint moves the mean about
@@ -19,8 +21,11 @@
 # - MuJoCo (5.5x PyBullet's speed); its defaults fall straight uphill from -0.04 rad;
 # - every rollout walks with 0.5 deg of servo and IMU noise (its own stream): a knife-edge gait
 #   that walks only without noise costs what it falls, and loses;
-# - 50 s episodes with the thesis' proportions, the cost normalized to its 100 s scale, a fall
-#   adding 2 (doc section "The cost"); judged on the thesis' 67 + 33 s episode;
+# - trained and judged on the thesis' 67 + 33 s episode, a fall adding 2 to the cost (doc section
+#   "The cost"): on 50 s episodes the searches chose uphill gaits that fell after 50 s, in 41 of
+#   45 held-out walks at s_frontal -0.12..-0.04 (notebook section 15);
+# - short sampling phases: after the searches they moved the curves by less than their noise,
+#   and 6.x's wide exploration was rejected (early falls) 58-70 % of the time;
 # - rounds of 40 and a standardization pool of 30, so that several rounds and the standardization
 #   act within a step (thesis: 900 and 300, for steps 10-20x longer).
 name: darwin-slopes-mujoco
@@ -29,16 +34,14 @@ task:
   performer: darwin_slopes
   options:
     engine: mujoco
-    fade_s: 33.5
-    hold_s: 16.5
-    normalized_cost: true
+    fade_s: 67
+    hold_s: 33
     fall_penalty: 2.0
     servo_noise: 0.0087  # 0.5 deg (rad, std per servo target per control step)
     imu_noise: 0.0087    # 0.5 deg on the heading, 0.5 deg/s on its rate
 evaluation:
-  # judged as the thesis does, on its 67 s + 33 s episode; the held-out set is
+  # the training episode, the thesis' own; the held-out set is
   # `f3l evaluate RUN --random 60 --seed 2027 --repeats 3` (the noise above stays on)
-  options: {fade_s: 67, hold_s: 33}
   grid: {s_frontal: "-0.16:0.16:9", s_lateral: "-0.16:0.16:9"}
 states: [s_frontal, s_lateral]
 parameters: [O_hPitch, O_kPitch, O_aPitch, A_flexHip, A_flexKnee,
@@ -81,7 +84,7 @@ steps:
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: 0}
     settings:
       varianceMultiplier: 9
-      samplesToStop: 300
+      samplesToStop: 100
       search: {rollouts: 360, states: 9, spread: 20.0, finalists: 3, recheck: 2, hintCost: 0.002}
   "2":
     after: ["1"]
@@ -90,14 +93,14 @@ steps:
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: 0}
     settings:
       varianceMultiplier: 4
-      samplesToStop: 200
+      samplesToStop: 100
       search: {rollouts: 270, states: 9, spread: 12.0, finalists: 3, recheck: 2, hintCost: 0.002}
   "3":
     learn: [lateralA]
     ranges: {s_frontal: 0, s_lateral: [-0.18, 0.18]}
     settings:
       varianceMultiplier: 9
-      samplesToStop: 300
+      samplesToStop: 100
       search: {rollouts: 360, states: 9, spread: 10.0, finalists: 3, recheck: 2, hintCost: 0.002}
   "4":
     after: ["3"]
@@ -106,40 +109,40 @@ steps:
     ranges: {s_frontal: 0, s_lateral: [-0.18, 0.18]}
     settings:
       varianceMultiplier: 4
-      samplesToStop: 200
+      samplesToStop: 100
       search: {rollouts: 270, states: 9, spread: 8.0, finalists: 3, recheck: 2, hintCost: 0.002}
   "5.1":
-    # 5 x 5 search points over the box, 16 moves of the five frontal parameters around the mix
+    # 5 x 5 search points over the box, 12 moves of the five frontal parameters around the mix
     after: ["2", "4"]
     learn: [omniA, omniB]
     fixed: [frontalA, frontalB, lateralA, lateralB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
     settings:
-      varianceMultiplier: 6
+      varianceMultiplier: 4
       kernelStdDev: 0.06
-      samplesToStop: 400
+      samplesToStop: 150
       testStates: 4
-      search: {rollouts: 400, states: 5, spread: 8.0, finalists: 3, recheck: 2, hintCost: 0.002}
+      search: {rollouts: 325, states: 5, spread: 8.0, finalists: 3, recheck: 2, hintCost: 0.002}
   "5.2":
     after: ["5.1"]
     learn: [omniA, omniB]
     fixed: [frontalA, frontalB, lateralA, lateralB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
-    settings: {varianceMultiplier: 3, kernelStdDev: 0.06, samplesToStop: 300, testStates: 4}
+    settings: {varianceMultiplier: 3, kernelStdDev: 0.06, samplesToStop: 100, testStates: 4}
   "6.1":
     after: ["5.2"]
     learn: [omniC, omniD]
     fixed: [frontalA, frontalB, lateralA, lateralB, omniA, omniB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
     settings:
-      varianceMultiplier: 6
+      varianceMultiplier: 3
       kernelStdDev: 0.06
-      samplesToStop: 400
+      samplesToStop: 150
       testStates: 4
-      search: {rollouts: 400, states: 5, spread: 6.0, finalists: 3, recheck: 2, hintCost: 0.002}
+      search: {rollouts: 325, states: 5, spread: 6.0, finalists: 3, recheck: 2, hintCost: 0.002}
   "6.2":
     after: ["6.1"]
     learn: [omniC, omniD]
     fixed: [frontalA, frontalB, lateralA, lateralB, omniA, omniB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
-    settings: {varianceMultiplier: 3, kernelStdDev: 0.06, samplesToStop: 300, testStates: 4}
+    settings: {varianceMultiplier: 2, kernelStdDev: 0.06, samplesToStop: 100, testStates: 4}

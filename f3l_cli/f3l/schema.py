@@ -41,8 +41,10 @@ class SearchSettings(_Model):
                         "step's ranges, as the test grid).")
     spread: float = Field(10.0, gt=0, allow_inf_nan=False, description="Half-width of the uniform draw around "
                           "the current mix, per parameter of each learned primitive (the parameters' units).")
-    finalists: int = Field(3, ge=1, description="The best candidates of each point that are walked again.")
-    recheck: int = Field(2, ge=0, description="Extra walks of each finalist; the lowest mean cost wins.")
+    finalists: int = Field(3, ge=1, description="The best moves of each point that are walked again, "
+                           "beside the point's incumbent.")
+    recheck: int = Field(2, ge=0, description="Extra walks of the incumbent and of each finalist; the lowest "
+                         "mean cost among them wins.")
     hintCost: float | None = Field(None, gt=0, allow_inf_nan=False, description="The cost each winner is "
                                    "trained with as a hint (default: its mean measured cost). Lower is "
                                    "trusted more: a hint moves the mean by about 1 / (1 + lambda · cost).")

@@ -9,9 +9,12 @@ training states (``search: {rollouts, states, spread, ...}``, `SearchSettings`):
    candidate k walks point k mod P with move number k div P, so every move is walked across the
    step's states and neighbouring points' winners tend to be one move (the policy between them
    then blends like gaits, not unlike ones);
-2. the ``finalists`` best of each point are walked ``recheck`` times more (a single noisy walk
-   ranks a lucky knife edge first);
-3. each point's candidate with the lowest mean cost becomes a hint of every learned unit.
+2. the incumbent and the ``finalists`` best moves of each point are walked ``recheck`` times
+   more (a single noisy walk ranks a lucky knife edge first, and a move replaces the current
+   mix only by beating it over as many walks);
+3. each point's rechecked candidate with the lowest mean cost becomes a hint of every learned
+   unit (a candidate walked once never wins against rechecked ones: its one walk is the lucky
+   draw the rechecks guard against).
 
 Every search rollout is one of the step's rollouts, drawn from the seed tree, recorded,
 counted, checkpointed and replayed on resume like the others; the search's state is the costs
@@ -54,10 +57,14 @@ class Search:
         """(mean cost, candidate) of the point's candidates that walked, best first."""
         return sorted((float(np.mean(c)), k) for k, c in enumerate(self.costs) if c and self.point(k) == point)
 
+    def _finalists_of(self, point: int) -> list[int]:
+        """The point's incumbent (if it walked) and its `finalists` best moves, in that order."""
+        ranked = [k for _, k in self._ranked(point)]
+        return [k for k in ranked if k == point] + [k for k in ranked if k != point][: self.settings.finalists]
+
     def _finalists(self) -> list[int]:
-        s = self.settings
-        best = [k for p in range(len(self.points)) for _, k in self._ranked(p)[: s.finalists]]
-        return [k for k in best for _ in range(s.recheck)]
+        best = [k for p in range(len(self.points)) for k in self._finalists_of(p)]
+        return [k for k in best for _ in range(self.settings.recheck)]
 
     def schedule(self, told: int) -> list[int]:
         """The candidates of the search rollouts from the `told`-th on, as far as they are known:
@@ -78,5 +85,14 @@ class Search:
             self.costs[candidate].append(float(cost))
 
     def winners(self) -> list[tuple[int, float]]:
-        """(candidate, mean cost) of each point that had a walk: the lowest mean cost there."""
-        return [(ranked[0][1], ranked[0][0]) for ranked in map(self._ranked, range(len(self.points))) if ranked]
+        """(candidate, mean cost) of each point that had a walk: the lowest mean cost there, among
+        its rechecked candidates when there are rechecks."""
+        out = []
+        for p in range(len(self.points)):
+            ranked = self._ranked(p)
+            if self.settings.recheck:
+                final = set(self._finalists_of(p))
+                ranked = [(c, k) for c, k in ranked if k in final]
+            if ranked:
+                out.append((ranked[0][1], ranked[0][0]))
+        return out

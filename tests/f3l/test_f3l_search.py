@@ -65,7 +65,7 @@ def test_the_search_walks_incumbents_and_draws_then_rechecks_the_finalists():
     told = drive(loop, until_search_over=True)
     candidates = [k for batch, _ in told for k in batch.search]
     first, rechecks = candidates[:64], candidates[64:]
-    assert first == list(range(64)) and len(rechecks) == 9 * 2 * 2 and loop.rollouts == 64 + 36
+    assert first == list(range(64)) and len(rechecks) == 9 * 3 * 2 and loop.rollouts == 64 + 54
     for k in range(9):  # each point's incumbent: the mix unmoved
         assert all(np.all(r == 0) for r in search.residuals(k))
     moves = np.concatenate([np.concatenate(search.residuals(k)) for k in range(9, 64)])
@@ -73,20 +73,21 @@ def test_the_search_walks_incumbents_and_draws_then_rechecks_the_finalists():
     for k in (20, 27, 63):  # move k div 9 is walked at every point
         assert all(np.array_equal(a, b) for a, b in zip(search.residuals(k), search.residuals(9 * (k // 9))))
     assert not np.array_equal(search.residuals(18)[0], search.residuals(27)[0])
-    # the rechecks are each point's two best first walks, twice each
+    # the rechecks are each point's incumbent and its two best moves' first walks, twice each
     costs = {}
     for batch, cs in told:
         for k, c in zip(batch.search, cs):
             costs.setdefault(k, []).append(c)
     for p in range(9):
-        mine = sorted((costs[k][0], k) for k in range(64) if k % 9 == p)
-        assert sorted(k for k in rechecks if k % 9 == p) == sorted([mine[0][1], mine[1][1]] * 2)
-    # the winner of each point has the lowest mean over its walks, and beats its incumbent
+        mine = sorted((costs[k][0], k) for k in range(p + 9, 64, 9))
+        assert sorted(k for k in rechecks if k % 9 == p) == sorted([p, mine[0][1], mine[1][1]] * 2)
+    # the winner of each point has the lowest mean among its rechecked candidates (three walks
+    # each), so it is never worse than the incumbent over as many walks
     winners = dict((k % 9, (k, c)) for k, c in search.winners())
     for p in range(9):
-        best = min((np.mean(v), k) for k, v in costs.items() if k % 9 == p)
+        best = min((np.mean(v), k) for k, v in costs.items() if k % 9 == p and len(v) == 3)
         assert winners[p] == (best[1], pytest.approx(best[0]))
-        assert best[0] <= np.mean(costs[p])  # never worse than the incumbent's walks
+        assert best[0] <= np.mean(costs[p]) and len(costs[p]) == 3
     assert sum(k >= 9 for k, _ in winners.values()) >= 5  # most points found a better mix
 
 
@@ -144,7 +145,7 @@ def test_a_run_killed_in_its_search_resumes_bit_identically(tmp_path):
     expected, info = fingerprints(reference)
     from f3l_cli.recording.mcap_io import read_messages
     statuses = [m["status"] for _, _, m in read_messages(reference / "recording.mcap", ["/f3l/rollout"])]
-    assert statuses[:100].count("searched") == 100 and "searched" not in statuses[100:]
+    assert statuses[:118].count("searched") == 118 and "searched" not in statuses[118:]
     run_dir = tmp_path / "run"
     proc = subprocess.Popen([sys.executable, "-m", "f3l_cli", "run", tmp_path / "s.yaml", "--run-dir", run_dir],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=ENV)
