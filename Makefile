@@ -20,10 +20,10 @@ test: $(VENV)/.installed
 	$(PYTEST)
 
 # The numerics-sensitive tests again with OpenBLAS forced to other kernels (another CPU's rounding):
-# a test that holds only on the CPU it was recorded on fails here. The PyBullet episode pinned bit
-# for bit (tests/sim/test_sim_pybullet_pinned.py) is not portable yet: it waits for its tolerance form.
+# a test that holds only on the CPU it was recorded on fails here.
 PORTABLE := tests/execution/test_execution_golden.py tests/crkr tests/bench/test_bench_chapter3.py \
-	tests/bench/test_bench_peers.py tests/f3l/test_f3l_search.py tests/sim/test_sim_mujoco.py
+	tests/bench/test_bench_peers.py tests/f3l/test_f3l_search.py tests/sim/test_sim_mujoco.py \
+	tests/sim/test_sim_pybullet_pinned.py
 test-portable: $(VENV)/.installed
 	OPENBLAS_CORETYPE=Prescott $(PYTEST) $(PORTABLE)
 

@@ -1,10 +1,22 @@
-"""The PyBullet episode pinned bit for bit: short episodes on flat and sloped ground, with and
-without noise and feedbacks, must reproduce the digests recorded from commit 74cceec (before
-the simulation facade and MuJoCo). Any change to these numbers changes every PyBullet result
-(learning runs, grids, resumes), so a refactor that moves one bit fails here.
+"""The PyBullet episode against the one recorded at commit 74cceec (before the simulation facade
+and MuJoCo): short episodes on flat and sloped ground, with and without noise and feedbacks.
+
+Two checks, because floating point is exact only on one machine (issue 26):
+
+- the tests compare every episode's trajectory, joint angles, rewards and cost with the
+  recorded ones (`pybullet_recorded.json`) within tolerances 50-100x wider than the spread
+  measured here with OpenBLAS on other kernels (``OPENBLAS_CORETYPE=Prescott``: track 1.6e-6 m,
+  joint angles 1.9e-6 rad, cost 1.2e-4 relative), so they pass on any machine and still fail
+  when a change moves the robot by a fraction of a millimetre;
+- ``python tests/sim/test_sim_pybullet_pinned.py --exact`` compares SHA-256 digests of the whole
+  episodes with those recorded at 74cceec on this project's machine, bit for bit: the check a
+  behaviour-preserving refactor runs on that machine (exit status 1 when one bit moved).
+  ``--record`` rewrites the tolerance reference from the code as it is.
 """
 
 import hashlib
+import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -30,7 +42,7 @@ CASES = {
     "fall": dict(s_frontal=-0.35, fade_s=2.0, hold_s=2.0),
 }
 
-GOLDEN = {  # recorded at commit 74cceec
+EXACT = {  # SHA-256 digests recorded at commit 74cceec on the project's 2-core AMD EPYC
     'flat': {"trajectory": 'd477548cc19588d8f89d62f147bc01aa', "cost": '0x1.4784d3666be25p+41', "fell": False,
         "fall_time": None, "distance_forward": '0x1.66f91a0000000p-4',
         "joints": '9ae91217be09909d'},
@@ -53,7 +65,7 @@ GOLDEN = {  # recorded at commit 74cceec
         "fall_time": '0x1.7ced916872b02p+0', "distance_forward": '-0x1.4e580c0000000p-2',
         "joints": '9ae91217be09909d'},
 }
-STEPS_GOLDEN = 'e4ccf0f3123612607fcfa56a08a47973'
+STEPS_EXACT = 'e4ccf0f3123612607fcfa56a08a47973'
 FRAMES = 'world>torso,torso>r_shoulder,r_shoulder>r_upper_arm,r_upper_arm>r_forearm,torso>l_shoulder,l_shoulder>l_upper_arm,l_upper_arm>l_forearm,torso>r_hip_yaw_link,r_hip_yaw_link>r_hip_roll_link,r_hip_roll_link>r_thigh,r_thigh>r_shank,r_shank>r_ankle_link,r_ankle_link>r_foot,r_foot>r_pad_front_left,r_foot>r_pad_front_right,r_foot>r_pad_back_left,r_foot>r_pad_back_right,torso>l_hip_yaw_link,l_hip_yaw_link>l_hip_roll_link,l_hip_roll_link>l_thigh,l_thigh>l_shank,l_shank>l_ankle_link,l_ankle_link>l_foot,l_foot>l_pad_front_left,l_foot>l_pad_front_right,l_foot>l_pad_back_left,l_foot>l_pad_back_right,torso>neck,neck>head'
 
 
@@ -73,32 +85,80 @@ def digest(result) -> dict:
             "joints": hashlib.sha256(",".join(result.joint_names).encode()).hexdigest()[:16]}
 
 
-def steps_digest(samples) -> str:
-    rows = []
-    for s in samples:
-        rows.append([s.t, *s.joint_angles, *s.torso_pos, *s.torso_orn, *s.pads.values.ravel(), s.heading,
-                     s.heading_goal, s.a_turn, *s.feet.ravel(),
-                     *(x for _, _, pos, orn in s.frames for x in (*pos, *orn))])
-    return _h(np.array(rows)), ",".join(f"{p}>{c}" for p, c, _, _ in samples[0].frames)
+def steps_digest(samples) -> tuple[str, str]:
+    return _h(step_rows(samples)), ",".join(f"{p}>{c}" for p, c, _, _ in samples[0].frames)
+
+
+RECORDED = Path(__file__).with_name("pybullet_recorded.json")
+EVERY = 25  # the reference keeps every 25th control step (0.2 s) and the last
+#: absolute tolerances of the sampled arrays (m, rad) and relative ones of rewards and cost
+ATOL = {"track": 2e-4, "heights": 2e-4, "headings": 1e-3, "joint_angles": 2e-4}
+RTOL = {"rewards": 2e-3, "cost": 5e-3}
+
+
+def sampled(result) -> dict:
+    rows = list(range(0, len(result.times), EVERY)) + [len(result.times) - 1]
+    out = {k: np.asarray(getattr(result, k), dtype=float)[rows].tolist() for k in ATOL}
+    return {**out, "rewards": np.asarray(result.rewards, dtype=float).tolist(), "cost": float(result.cost),
+            "fell": result.fell, "fall_time": result.fall_time, "distance_forward": float(result.distance_forward),
+            "samples": len(result.times), "joint_names": list(result.joint_names)}
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
-def test_pybullet_episode_is_bit_identical_to_the_recorded_one(name):
-    got = digest(episode.walk(episode.EpisodeConfig(**CASES[name])))
-    assert got == GOLDEN[name]
+def test_pybullet_episode_matches_the_recorded_one_within_tolerance(name):
+    want = json.loads(RECORDED.read_text())[name]
+    got = sampled(episode.walk(episode.EpisodeConfig(**CASES[name])))
+    assert (got["samples"], got["joint_names"], got["fell"]) == (want["samples"], want["joint_names"], want["fell"])
+    for key, atol in ATOL.items():
+        np.testing.assert_allclose(got[key], want[key], rtol=0, atol=atol, err_msg=key)
+    for key, rtol in RTOL.items():
+        np.testing.assert_allclose(got[key], want[key], rtol=rtol, atol=0, err_msg=key)
+    assert got["distance_forward"] == pytest.approx(want["distance_forward"], abs=ATOL["track"])
+    assert (got["fall_time"] is None) == (want["fall_time"] is None)
+    if want["fall_time"] is not None:
+        assert got["fall_time"] == pytest.approx(want["fall_time"], abs=0.02)  # 2.5 control steps
 
 
-def test_pybullet_step_samples_are_bit_identical_to_the_recorded_ones():
+def step_rows(samples) -> np.ndarray:
+    """One row per control step: time, joints, torso pose, foot pads, heading, goal, turn, feet, frames."""
+    return np.array([[s.t, *s.joint_angles, *s.torso_pos, *s.torso_orn, *s.pads.values.ravel(), s.heading,
+                      s.heading_goal, s.a_turn, *s.feet.ravel(), *(x for _, _, pos, orn in s.frames for x in (*pos, *orn))]
+                     for s in samples])
+
+
+def walked_steps():
     samples = []
     episode.walk(episode.EpisodeConfig(duration_s=1.0, fade_s=0.0, s_lateral=0.05), on_step=samples.append)
-    assert steps_digest(samples) == (STEPS_GOLDEN, FRAMES)
+    return samples
 
 
-if __name__ == "__main__":  # prints the digests of the code as it is (how GOLDEN was recorded)
-    import json
+PADS = slice(1 + 12 + 3 + 4, 1 + 12 + 3 + 4 + 8)  # the foot pads' forces (N) in a step row
 
-    print(json.dumps({name: digest(episode.walk(episode.EpisodeConfig(**kw))) for name, kw in CASES.items()},
-                     indent=1))
-    samples = []
-    episode.walk(episode.EpisodeConfig(duration_s=1.0, fade_s=0.0, s_lateral=0.05), on_step=samples.append)
-    print(json.dumps(steps_digest(samples)))
+
+def test_pybullet_step_samples_match_the_recorded_ones_within_tolerance():
+    samples = walked_steps()
+    rows, want = step_rows(samples), np.array(json.loads(RECORDED.read_text())["steps"])
+    got = rows[list(range(0, len(rows), EVERY)) + [len(rows) - 1]]
+    assert got.shape == want.shape and steps_digest(samples)[1] == FRAMES
+    atol = np.full(got.shape[1], 2e-4)
+    atol[PADS] = 0.05  # a contact force settles to a few hundredths of a newton
+    assert np.all(np.abs(got - want) <= atol), np.abs(got - want).max(axis=0)
+
+
+if __name__ == "__main__":
+    import sys
+
+    if sys.argv[1:] == ["--record"]:
+        rows = step_rows(walked_steps())
+        recorded = {n: sampled(episode.walk(episode.EpisodeConfig(**kw))) for n, kw in CASES.items()}
+        recorded["steps"] = rows[list(range(0, len(rows), EVERY)) + [len(rows) - 1]].tolist()
+        RECORDED.write_text(json.dumps(recorded, indent=0) + "\n")
+        print(f"wrote {RECORDED}")
+    elif sys.argv[1:] == ["--exact"]:
+        got = {name: digest(episode.walk(episode.EpisodeConfig(**kw))) for name, kw in CASES.items()}
+        steps = steps_digest(walked_steps())
+        moved = [n for n in CASES if got[n] != EXACT[n]] + (["steps"] if steps != (STEPS_EXACT, FRAMES) else [])
+        print("bit-identical to 74cceec" if not moved else f"moved from 74cceec: {', '.join(moved)}")
+        sys.exit(1 if moved else 0)
+    else:
+        sys.exit("usage: python tests/sim/test_sim_pybullet_pinned.py --exact | --record")
