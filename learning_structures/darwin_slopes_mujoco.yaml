@@ -13,7 +13,10 @@
 # - steps 1-4, 5.1 and 6.1 start with a search (`search:`): moves drawn uniformly in +-spread
 #   degrees, each walked across a grid of the step's own training states beside the current mix;
 #   the current mix and each point's best moves are walked twice more, and the best of them
-#   becomes a hint (the thesis' learning with hints, automated);
+#   becomes a hint (the thesis' learning with hints, automated); step 1 draws the hip pitch in
+#   +-40 deg and the knee and ankle in +-10 (a walk up a slope leans the trunk forward at the
+#   hip: a +-20 deg search of all three found no gait that walked 100 s at -0.09 without a fall
+#   in 36 moves, notebook section 16);
 #   CrKR++ alone, with these settings and no search, left the uphill line falling after 842
 #   rollouts (benchmarks/darwin_pilots/mujoco_crkr_alone.yaml);
 # - the search's winners are hints at cost 0.002: with lambda 150 a hint moves the mean about
@@ -21,8 +24,11 @@
 # - MuJoCo (5.5x PyBullet's speed); its defaults fall straight uphill from -0.04 rad;
 # - every rollout walks with 0.5 deg of servo and IMU noise (its own stream): a knife-edge gait
 #   that walks only without noise costs what it falls, and loses;
-# - trained and judged on the thesis' 67 + 33 s episode, a fall adding 2 to the cost (doc section
-#   "The cost"): on 50 s episodes the searches chose uphill gaits that fell after 50 s, in 41 of
+# - a fall adds 20 to the cost, more than any walk without a fall cost in 3,793 of them (at most
+#   22.8, 99 % below 0.9): every fall ranks behind the walks, a later fall before an earlier one
+#   (with 2, a late fall uphill beat walking back down, and the policy fell twice as often as
+#   the defaults on held-out slopes: notebook section 15);
+# - trained and judged on the thesis' 67 + 33 s episode: on 50 s episodes the searches chose uphill gaits that fell after 50 s, in 41 of
 #   45 held-out walks at s_frontal -0.12..-0.04 (notebook section 15);
 # - short sampling phases: after the searches they moved the curves by less than their noise,
 #   and 6.x's wide exploration was rejected (early falls) 58-70 % of the time;
@@ -36,7 +42,7 @@ task:
     engine: mujoco
     fade_s: 67
     hold_s: 33
-    fall_penalty: 2.0
+    fall_penalty: 20.0
     servo_noise: 0.0087  # 0.5 deg (rad, std per servo target per control step)
     imu_noise: 0.0087    # 0.5 deg on the heading, 0.5 deg/s on its rate
 evaluation:
@@ -57,7 +63,7 @@ defaults:
   lambdaForStandardizedCosts: 25
   numberTryoutsConsideredWhenStandardizing: 9
   maximumCostStandardized: 10
-  # accepts a walk of any quality and a fall late enough (its walk costs < 2); rejects early falls
+  # CrKR++ learns from walks that did not fall (a fall costs > 20) and cost below 4
   maximumCost: 4.0
   rolloutsPerRun: 40
   standardizePoolSize: 30
@@ -79,13 +85,14 @@ primitives:
 steps:
   "1":
     # the whole frontal line, as the thesis (its -0.16 end is the grid's steepest row); 9 search
-    # points 0.045 apart (the kernel is 0.05 wide), 40 moves of the three offsets up to 20 deg
+    # points 0.045 apart (the kernel is 0.05 wide), 40 moves: the hip up to 40 deg, knee and ankle 10
     learn: [frontalA]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: 0}
     settings:
       varianceMultiplier: 9
       samplesToStop: 100
-      search: {rollouts: 360, states: 9, spread: 20.0, finalists: 3, recheck: 2, hintCost: 0.002}
+      search: {rollouts: 360, states: 9, spread: {O_hPitch: 40.0, O_kPitch: 10.0, O_aPitch: 10.0},
+               finalists: 3, recheck: 2, hintCost: 0.002}
   "2":
     after: ["1"]
     learn: [frontalB]
