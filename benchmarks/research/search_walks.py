@@ -1,0 +1,39 @@
+"""What a run's searches walked: per step and search point, the walks, how many did not fall,
+the lowest and the median cost, and the latest fall (from the run's recording).
+
+Usage: python benchmarks/research/search_walks.py RUN_DIR
+"""
+
+from __future__ import annotations
+
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+from f3l_cli.recording.mcap_io import read_messages
+
+
+def main(run: Path) -> int:
+    walks: dict[tuple, list[tuple[float, bool, float | None]]] = defaultdict(list)
+    for _, _, m in read_messages(run / "recording.mcap", ["/f3l/rollout"]):
+        if m["status"] == "searched" and m["cost"] is not None:
+            info = m["info"] or {}
+            point = tuple(round(v, 3) for v in m["state"].values())
+            walks[(m["step"], point)].append((m["cost"], bool(info.get("fell")), info.get("fall_time")))
+    print("| step | search point | walks | without a fall | lowest cost | median cost | latest fall (s) |")
+    print("|---|---|---|---|---|---|---|")
+    for (step, point), w in sorted(walks.items()):
+        costs = np.array([c for c, _, _ in w])
+        falls = [t for _, fell, t in w if fell and t is not None]
+        latest = f"{max(falls):.1f}" if falls else ""
+        print(f"| {step} | {point} | {len(w)} | {sum(not fell for _, fell, _ in w)} | {costs.min():.3g} "
+              f"| {np.median(costs):.3g} | {latest} |")
+    return 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__.strip().splitlines()[-1])
+    raise SystemExit(main(Path(sys.argv[1])))
