@@ -60,17 +60,14 @@ def _parse_heading(text: str):
     from f3l_cli.sim.episode import constant_heading, heading_schedule
 
     try:
-        if ":" not in text:
-            return constant_heading(float(text)), text
-        points = []
-        for part in text.split(","):
-            t, deg = part.split(":")
-            points.append((float(t), float(deg)))
+        pairs = [("0", text)] if ":" not in text else [part.split(":") for part in text.split(",")]
+        points = [(float(t), float(deg)) for t, deg in pairs]
     except ValueError:
         raise InputError(f"--heading-goal {text!r}: expected DEG or T:DEG,T:DEG,... (seconds:degrees)") from None
+    # checked here: a NaN goal reached the simulation, which then blamed PyBullet's state
     if any(not (math.isfinite(t) and math.isfinite(d)) or t < 0 for t, d in points):
-        raise InputError(f"--heading-goal {text!r}: times must be ≥ 0 and values finite")
-    return heading_schedule(points), text
+        raise InputError(f"--heading-goal {text!r}: degrees must be finite and times ≥ 0")
+    return (constant_heading(points[0][1]) if ":" not in text else heading_schedule(points)), text
 
 
 def _parse_pivot(text: str):

@@ -145,7 +145,9 @@ def test_a_walk_killed_mid_way_keeps_a_readable_recording(tmp_path):
     (["--param", "nope=1"], "unknown parameter"), (["--param", "O_hPitch"], "NAME=VALUE"),
     (["--s-frontal", "2"], "within ±1"), (["--heading-goal", "a:b"], "--heading-goal"),
     (["--physics-hz", "300"], "multiple of 125"), (["--json", "missing/dir/x.json"], "does not exist"),
-    (["--servo-noise", "-0.1"], "standard deviation")])
+    (["--servo-noise", "-0.1"], "standard deviation"),
+    (["--heading-goal", "nan"], "--heading-goal 'nan': degrees must be finite"),  # blamed on PyBullet's state
+    (["--heading-goal", "inf"], "--heading-goal 'inf': degrees must be finite")])
 def test_user_mistakes_give_one_error_line_and_no_traceback(args, message, tmp_path, one_error_line):
     done = f3l("walk", "--duration", "1", *args, cwd=tmp_path)
     one_error_line(done, message)
