@@ -13,6 +13,7 @@ write the same primitive, independent branches give the same result whatever ord
 from __future__ import annotations
 
 import math
+import reprlib
 from pathlib import Path
 from typing import Any
 
@@ -21,6 +22,7 @@ from pydantic import ValidationError
 
 from f3l_cli.crkr import UnitSettings
 from f3l_cli.errors import SettingsError, StructureError, TaskError
+from f3l_cli.f3l import schema
 from f3l_cli.f3l.graph import Cycle, ancestry, topological_order
 from f3l_cli.f3l.learner_settings import unit_learner
 from f3l_cli.f3l.mix import combining_function
@@ -60,7 +62,22 @@ def _pydantic_message(err: dict) -> str:
         return "unknown key (check its spelling)"
     if err["type"] == "missing":
         return "required key is missing"
+    if err["type"] in ("model_type", "dict_type"):
+        return _mapping_message(err)
     return err["msg"] + _boolean_note(err.get("input"))
+
+
+def _mapping_message(err: dict) -> str:
+    """A value where a mapping belongs, said with the YAML's keys (pydantic names the model's class)."""
+    given = "nothing" if err.get("input") is None else reprlib.repr(err["input"])
+    if err["type"] == "dict_type":
+        return f"must be a mapping (KEY: VALUE), got {given}"
+    fields = getattr(schema, err["ctx"]["class_name"]).model_fields
+    required = [f.alias or n for n, f in fields.items() if f.is_required()]
+    optional = [f.alias or n for n, f in fields.items() if not f.is_required()]
+    keys = (f"with {', '.join(required)}" + (f" (optional: {', '.join(optional)})" if optional else "")
+            if required else f"of {', '.join(optional)} (each optional)")
+    return f"must be a mapping {keys}, got {given}"
 
 
 def _boolean_note(value: Any) -> str:

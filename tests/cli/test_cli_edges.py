@@ -71,6 +71,19 @@ def test_a_yaml_boolean_where_a_number_belongs_says_how_it_was_read(how, tmp_pat
     one_error_line(done, "samplesToStop", "got false", "YAML reads yes/no/on/off")
 
 
+@pytest.mark.parametrize("edit, said", [
+    (("task: {performer: synthetic_robot}", "task: synthetic_robot"),
+     ["task: must be a mapping with performer (optional: options), got 'synthetic_robot'"]),
+    (('"2": {learn: [lateral], ranges: {s_frontal: 0, s_lateral: [-0.18, 0.18]}}', '"2":'),
+     ["steps.2: must be a mapping of after, learn, fixed", "got nothing"]),
+])
+def test_a_value_where_a_mapping_belongs_is_said_in_the_yamls_words(edit, said, tmp_path, one_error_line):
+    path = tmp_path / "s.yaml"
+    path.write_text(STRUCTURE.read_text().replace(*edit))
+    line = one_error_line(f3l("validate", path), *said)
+    assert "Spec" not in line  # not pydantic's TaskSpec, StepSpec
+
+
 TASKS = '''
 import numpy as np
 
