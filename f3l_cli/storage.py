@@ -49,6 +49,9 @@ def write_npz(path: str | os.PathLike, arrays: dict[str, np.ndarray], meta: dict
 def read_npz(path: str | os.PathLike) -> tuple[dict[str, np.ndarray], dict]:
     """The arrays and the JSON meta of a file :func:`write_npz` wrote; never unpickles."""
     try:
+        with open(path, "rb") as f:  # np.load reads anything but a zip as a pickle, and says so
+            if f.read(4) != b"PK\x03\x04":
+                raise StoredFileError(f"{path}: damaged or not an f3l file (not an .npz archive)")
         with np.load(path, allow_pickle=False) as data:
             arrays = {k: data[k] for k in data.files if k != META}
             meta = json.loads(data[META].tobytes().decode())

@@ -8,10 +8,12 @@ a recording that lost some (truncated or deleted before a resume) says how many.
 
 from __future__ import annotations
 
+import zipfile
 from pathlib import Path
 
-from f3l_cli.errors import F3lError, RunDirError, StoredFileError
+from f3l_cli.errors import F3lError, RecordingError, RunDirError, StoredFileError
 from f3l_cli.f3l.plan import LearnStep
+from f3l_cli.f3l.policy import FORMAT as POLICY_FORMAT
 from f3l_cli.recording.mcap_io import scan_report
 from f3l_cli.runs.console import NAME as CONSOLE_LOG
 from f3l_cli.runs.run_log import missing_rollouts, recorded
@@ -20,6 +22,8 @@ from f3l_cli.storage import read_npz
 
 
 def describe(path: str | Path) -> dict:
+    if Path(path).is_file() and zipfile.is_zipfile(path):
+        _stored_file(path)
     if Path(path).is_file():
         from f3l_cli.sim.telemetry import describe_recording
         return describe_recording(path)
@@ -59,6 +63,16 @@ def describe(path: str | Path) -> dict:
     out["primitives"] = fingerprints(plan, rd)
     out["recording"] = _recording(rd, [s.id for s in plan.learn_steps], info)
     return out
+
+
+def _stored_file(path: str | Path) -> None:
+    """An f3l .npz is no recording: say what it is, and which command reads it."""
+    fmt = read_npz(path)[1].get("format")
+    if fmt == POLICY_FORMAT:
+        raise RecordingError(f"{path} is a policy file, not a recording or a run directory; "
+                             f"`f3l policy show {path}` reads it")
+    raise RecordingError(f"{path} is an f3l file ({fmt}), not a recording; inspect the run directory it "
+                         "belongs to")
 
 
 def _completed(rd: RunDir, step_id: str, entry: dict) -> None:

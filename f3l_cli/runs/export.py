@@ -53,6 +53,9 @@ def run_policy(path: str | Path, step: str | None = None) -> tuple[Policy, Plan,
 def open_policy(path: str | Path, step: str | None = None) -> Policy:
     """A policy file (`f3l export`), the policy of a run directory, or a shipped policy's name."""
     path = resolve_policy(Path(path))
+    if path.suffix.lower() in (".yaml", ".yml"):
+        raise F3lError(f"{path} is a learning structure, not a policy: learn it with `f3l run {path}`, then "
+                       "give the run directory, or the file `f3l export RUN -o policy.npz` writes")
     if path.is_file():
         if step is not None:
             raise F3lError("--step applies to a run directory, not to a policy file")

@@ -175,3 +175,23 @@ def test_a_state_given_twice_is_refused(one_error_line, tmp_path):
     out = f3l("policy", "show", "darwin_slopes_mujoco", "--state", "s_frontal=0.1,s_frontal=0.2", cwd=tmp_path,
               check=False)  # took the last one without a word
     one_error_line(out, "s_frontal given twice")
+
+
+def test_a_structure_given_as_a_policy_is_named_a_structure(one_error_line, tmp_path):
+    structure = ROOT / "learning_structures" / "synthetic_robot.yaml"  # was "pickled data ... load it unsafely"
+    for command in (["policy", "show", structure], ["walk", "--policy", structure, "--duration", "1"],
+                    ["evaluate", structure, "--out", tmp_path / "report"]):
+        line = one_error_line(f3l(*command, cwd=tmp_path, check=False), "is a learning structure, not a policy",
+                              "f3l run")
+        assert "pickle" not in line
+    (tmp_path / "notes.npz").write_text("text, not an archive\n")
+    line = one_error_line(f3l("policy", "show", tmp_path / "notes.npz", cwd=tmp_path, check=False),
+                          "not an .npz archive")
+    assert "pickle" not in line and not (tmp_path / "report").exists()
+
+
+def test_inspect_of_a_policy_file_says_which_command_reads_it(one_error_line, tmp_path):
+    path = ROOT / "learning_structures" / "policies" / "darwin_slopes_mujoco.npz"
+    line = one_error_line(f3l("inspect", path, cwd=tmp_path, check=False), "is a policy file",
+                          f"`f3l policy show {path}`")
+    assert "MCAP" not in line
