@@ -37,10 +37,12 @@ def parse_overrides(assignments: list[str]) -> dict[str, dict]:
 def _run(problems: dict, problem: str, rollouts: int, splits: list, learners: list[str] | None, naive: bool,
          repeats: int, seed: int, overrides: dict, json_path: Path | None, plots: Path | None) -> None:
     from f3l_cli.bench.protocol import plan_runs, run_benchmark, summary_rows
-    from f3l_cli.runs.rundir import refuse_replacing_run_files
+    from f3l_cli.runs.rundir import check_output
 
     if json_path:
-        refuse_replacing_run_files(json_path, "--json")
+        check_output(json_path, "--json", parents=True)
+    if plots:
+        check_output(plots, "--plots", folder=True, parents=True)
     err = Console(stderr=True)
     total = rollouts * repeats * len(plan_runs(learners, splits))
     with Progress(TextColumn(f"[bold]{problem}"), BarColumn(), MofNCompleteColumn(), TextColumn("rollouts"),

@@ -170,10 +170,8 @@ def export(run_dir: Path = typer.Argument(..., help="A completed run directory."
            ) -> None:
     """Write the learned policy as one file (arrays + JSON, no pickle) that needs no run directory."""
     from f3l_cli.runs.export import run_policy
-    from f3l_cli.runs.rundir import refuse_replacing_run_files
-    if not output.parent.is_dir():
-        raise StructureError(f"{output}: folder {output.parent} does not exist")
-    refuse_replacing_run_files(output, "-o")
+    from f3l_cli.runs.rundir import check_output
+    check_output(output, "-o")
     policy, _, _ = run_policy(run_dir, step)
     policy.save(output)
     typer.echo(str(output))

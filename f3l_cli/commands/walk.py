@@ -121,26 +121,6 @@ def _real_time(inner, dt: float):
     return paced
 
 
-def _check_writable(path: Path, flag: str) -> None:
-    """Refuse an output that cannot be written, by trying: open it for appending (a new file
-    is removed again), which is what the write will need, whoever runs it."""
-    if not path.parent.is_dir():
-        problem = "is not a folder" if path.parent.exists() else "does not exist"
-        raise InputError(f"{flag} {path}: folder {path.parent} {problem}")
-    if path.is_dir():
-        raise InputError(f"{flag} {path}: is a folder; name a file")
-    from f3l_cli.runs.rundir import refuse_replacing_run_files
-    refuse_replacing_run_files(path, flag)
-    existed = path.exists()
-    try:
-        with open(path, "ab"):
-            pass
-    except OSError as exc:
-        raise InputError(f"{flag} {path}: cannot be written ({exc.strerror or exc}); choose another place") from None
-    if not existed:
-        os.unlink(path)
-
-
 def _has_display() -> bool:
     return sys.platform != "linux" or bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
 
@@ -241,6 +221,7 @@ def walk(
     and normalized), speed."""
     from dataclasses import replace
 
+    from f3l_cli.runs.rundir import check_output
     from f3l_cli.sim import episode
     from f3l_cli.sim.feedback import FeedbackSwitches
     from f3l_cli.sim.model import URDF_FULL, URDF_RIGID_UPPER
@@ -265,7 +246,7 @@ def walk(
     if len({out.resolve() for _, out in named}) < len(named):
         raise InputError("--record, --plot and --json must name different files")
     for flag, out in named:
-        _check_writable(out, flag)
+        check_output(out, flag)
     if adapt and policy is None:
         raise InputError("--adapt needs --policy")
     if compare and policy is None:

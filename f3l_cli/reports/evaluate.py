@@ -41,7 +41,7 @@ from f3l_cli.f3l.step import EVALUATION_STREAM, TaskFrame, task_seed
 from f3l_cli.reports import held_out
 from f3l_cli.runs.export import open_policy
 from f3l_cli.runs.progress import EpisodeProgress
-from f3l_cli.runs.rundir import refuse_replacing_run_files, swap_in, utc_now, write_json
+from f3l_cli.runs.rundir import check_output, swap_in, utc_now, write_json
 from f3l_cli.runs.shipped import resolve_policy
 from f3l_cli.tasks.registry import TaskRef
 
@@ -140,7 +140,7 @@ def evaluate(path: str | Path, *, step: str | None = None, grid: list[str] = (),
     if seed is not None and random is None:
         raise StructureError("--seed draws the held-out states of --random N: give --random too")
     if json_path:
-        refuse_replacing_run_files(Path(json_path), "--json")
+        check_output(Path(json_path), "--json")
     path = resolve_policy(Path(path))  # a shipped policy's name: its report goes to reports/NAME here
     policy = open_policy(path, step)
     axes = parse_grid(policy, list(grid), 1 if random is not None else repeats)
@@ -245,6 +245,7 @@ REPORT_FILES = frozenset({"grid.json", "grid.csv", "heatmap.png", "curves.png", 
 
 def _check_folder(folder: Path) -> None:
     """An --out folder that exists may hold an earlier report (it is replaced), nothing else."""
+    check_output(folder, "--out", folder=True, parents=True)
     if folder.exists() and (not folder.is_dir() or not {p.name for p in folder.iterdir()} <= REPORT_FILES):
         raise StructureError(f"--out {folder}: exists and holds more than a report; name a new folder, "
                              "or one an earlier evaluation wrote")

@@ -37,7 +37,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from f3l_cli.errors import RunDirError, StoredFileError
+from f3l_cli.errors import InputError, RunDirError, StoredFileError
 from f3l_cli.f3l.curve import CurvePoint, curve_points
 from f3l_cli.f3l.primitive import Primitive
 from f3l_cli.storage import check_header, read_npz, replacing, write_npz
@@ -78,14 +78,39 @@ def run_dir_holding(path: Path) -> Path | None:
     return None
 
 
-def refuse_replacing_run_files(path: Path, flag: str) -> None:
-    """Refuse an output (given as ``flag``) that would replace an existing file of a run directory:
-    its recording, run.json, a result; a new file there is fine."""
+def check_output(path: Path, flag: str, *, folder: bool = False, parents: bool = False) -> None:
+    """Refuse, before any work, an output the user named as ``flag`` that cannot be written: a
+    folder where a file belongs (with ``folder``, a file where a folder belongs), a parent that is
+    a file or missing (unless the writer makes its ``parents``), an existing file of a run
+    directory (its recording, run.json, a result; a new file there is fine), or a place that
+    refuses writing. The write is tried (a new file is removed again): that is what it will need,
+    whoever runs f3l."""
     path = Path(path)
+    parent = path.parent
+    while parents and not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if not parent.is_dir():
+        raise InputError(f"{flag} {path}: folder {parent} {'is not a folder' if parent.exists() else 'does not exist'}")
+    if folder:
+        if path.exists() and not path.is_dir():
+            raise InputError(f"{flag} {path}: is a file; name a folder")
+        return
+    if path.is_dir():
+        raise InputError(f"{flag} {path}: is a folder; name a file")
     run = run_dir_holding(path) if path.exists() else None
     if run is not None:
         raise RunDirError(f"{flag} {path}: would replace a file of the run directory {run}; name a new "
                           "file, or one outside the run directory")
+    if parent != path.parent:
+        return  # its folders are made when it is written
+    existed = path.exists()
+    try:
+        with open(path, "ab"):
+            pass
+    except OSError as exc:
+        raise InputError(f"{flag} {path}: cannot be written ({exc.strerror or exc}); choose another place") from None
+    if not existed:
+        os.unlink(path)
 
 
 def provenance() -> dict:

@@ -74,7 +74,7 @@ def test_an_unwritable_output_path_is_an_error_line_not_a_traceback(tmp_path):
     blocker.write_text("not a folder")
     out = subprocess.run([sys.executable, "-m", "f3l_cli", "bench", "crkr", "--rollouts", "60", "--split", "60",
                           "--json", str(blocker / "r.json")], capture_output=True, text=True, timeout=60)
-    assert out.returncode == 1 and out.stderr.startswith("error: ") and "Traceback" not in out.stderr
+    assert out.returncode == 2 and out.stderr.startswith("error: --json ") and "Traceback" not in out.stderr
 
 
 @pytest.mark.parametrize("args, said", [

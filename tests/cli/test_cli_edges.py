@@ -47,6 +47,51 @@ def test_walk_gui_without_a_display_says_so(tmp_path, one_error_line):
     one_error_line(done, "--gui needs a display", "--record")
 
 
+FLAT = '''
+class Flat:
+    state_space = {"s": (-1.0, 1.0)}
+    parameters = {"g": 0.0}
+    def cost(self, state, params):
+        return 0.5 + float(params[0]) ** 2
+'''
+FLAT_STRUCTURE = '''
+task: {performer: "flat:Flat"}
+defaults: {rolloutsPerRun: 20, testEvery: 20}
+primitives: {p: {states: [s], parameters: [g]}}
+steps: {"1": {learn: [p], settings: {samplesToStop: 20}}}
+'''
+
+
+@pytest.fixture(scope="module")
+def flat_run(tmp_path_factory):
+    """A finished run of a task that costs nothing to call, for the commands that read one."""
+    folder = tmp_path_factory.mktemp("flat")
+    (folder / "flat.py").write_text(FLAT)
+    (folder / "flat.yaml").write_text(FLAT_STRUCTURE)
+    assert f3l("run", "flat.yaml", "--run-dir", "run", cwd=folder).returncode == 0
+    return folder / "run"
+
+
+@pytest.mark.parametrize("command, flag", [(["evaluate", "RUN"], "--json"), (["evaluate", "RUN"], "--out"),
+                                           (["export", "RUN"], "-o"), (["bench", "crkr"], "--json"),
+                                           (["bench", "crkr"], "--plots")])
+def test_every_output_is_checked_before_the_work_naming_the_users_path(command, flag, flat_run, tmp_path,
+                                                                       one_error_line):
+    """They failed after the work, naming a `.tmp` path the user never gave."""
+    (tmp_path / "a_file").write_text("")
+    (tmp_path / "a_folder").mkdir()
+    args = [str(flat_run) if a == "RUN" else a for a in command]
+    if command[0] == "bench":
+        args += ["--rollouts", "60", "--split", "60"]
+    wrong = ("a_file", "is a file; name a folder") if flag in ("--out", "--plots") else \
+        ("a_folder", "is a folder; name a file")
+    for target, said in (wrong, ("a_file/x", "folder a_file is not a folder")):
+        done = f3l(*args, flag, target, cwd=tmp_path)
+        line = one_error_line(done, f"{flag} {target}: {said}")
+        assert ".tmp" not in line and done.stdout == "" and "mean cost" not in done.stderr  # before the work
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a_file", "a_folder"]
+
+
 # -- 9. messages that name the right culprit -------------------------------------------------------
 def test_setting_a_key_of_a_step_the_file_lacks_is_refused_naming_the_option(one_error_line):
     line = one_error_line(f3l("validate", STRUCTURE, "--set", "steps.9.settings.samplesToStop=3"),
