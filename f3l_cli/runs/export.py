@@ -23,12 +23,12 @@ def run_policy(path: str | Path, step: str | None = None) -> tuple[Policy, Plan,
     if step is not None:
         plan.step(step)
         if step not in completed:
-            raise F3lError(f"step {step} has not completed in {rd.path}; completed: "
+            raise F3lError(f"step {step} has not completed in {rd.path} ({_why_unfinished(rd)}); completed: "
                            f"{', '.join(sorted(completed)) or 'none'}")
     elif not {v for _, v in plan.result} <= completed:
         missing = sorted({v for _, v in plan.result} - completed)
-        raise F3lError(f"{rd.path} has not finished (steps {', '.join(missing)} pending); use a completed "
-                       f"step with --step, or `f3l resume {rd.path}` first")
+        raise F3lError(f"{rd.path} has not finished (steps {', '.join(missing)} pending): {_why_unfinished(rd)}; "
+                       "or use a completed step with --step")
     primitives = policy(plan, rd, step)
     learn = [plan.step(step)] if step is not None and isinstance(plan.step(step), LearnStep) else plan.learn_steps
     ranges = {name: [min(s.ranges[i][0] for s in learn), max(s.ranges[i][1] for s in learn)]
@@ -48,6 +48,18 @@ def run_policy(path: str | Path, step: str | None = None) -> tuple[Policy, Plan,
                  dict(plan.task_options), plan.task_states, plan.task_space, plan.task_parameters,
                  plan.task_defaults, source)
     return pol, plan, rd
+
+
+def _why_unfinished(rd: RunDir) -> str:
+    """What holds the run back, and what will finish it: a resume is refused while it runs, and
+    fails the same way again after a failure left unfixed."""
+    if rd.is_live():
+        pid = (rd.path / "lock").read_text().strip() or "?"
+        return f"the run is still running (pid {pid}); wait for it to finish, or stop it (kill -INT {pid} keeps a checkpoint)"
+    info = rd.info()
+    if info.get("status") == "FAILED":
+        return f"the run FAILED: {info.get('error')}; fix that, then `f3l resume {rd.path}`"
+    return f"`f3l resume {rd.path}` finishes it"
 
 
 def open_policy(path: str | Path, step: str | None = None) -> Policy:

@@ -252,6 +252,31 @@ def test_a_failing_tasks_traceback_is_kept(tmp_path, one_error_line):
     assert len(rollouts) == 3 and all("in simulate" in m["traceback"] for m in rollouts)
 
 
+def test_reading_an_unfinished_runs_policy_says_what_holds_it_back(tmp_path, one_error_line):
+    """Both said "pending, resume first": a resume of the running run is refused as busy, and one
+    of the FAILED run fails again unless its cause is fixed."""
+    (tmp_path / "breaks.py").write_text(FAULTY)
+    (tmp_path / "s.yaml").write_text('task: {performer: "breaks:Breaks"}\nprimitives: {p: {states: [s], '
+                                     'parameters: [g]}}\ndefaults: {maxFailedRollouts: 2}\nsteps: {"1": {learn: [p]}}\n')
+    assert f3l("run", "s.yaml", "--run-dir", "failed", cwd=tmp_path).returncode == 1
+    running = subprocess.Popen([*F3L, "run", str(STRUCTURE), "--run-dir", str(tmp_path / "running"),
+                                "--set", "task.options.busy_ms=400", *QUICK],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV)
+    try:
+        end = time.time() + 120
+        while not (tmp_path / "running" / "run.json").exists() and time.time() < end:
+            time.sleep(0.05)
+        for run, said in (("failed", ["the run FAILED: step 1: 3 rollouts failed", "fix that, then `f3l resume failed`"]),
+                          ("running", [f"the run is still running (pid {running.pid})", "wait for it"])):
+            for command in (["evaluate", run], ["export", run, "-o", "p.npz"], ["policy", "show", run]):
+                line = one_error_line(f3l(*command, cwd=tmp_path), *said)
+                assert "resume` first" not in line
+    finally:
+        running.send_signal(signal.SIGINT)
+        running.wait(timeout=60)
+    assert not (tmp_path / "p.npz").exists()
+
+
 def test_inspect_shows_the_overrides_and_runs_lists_runs_side_by_side(finished, tmp_path):
     assert "overrides: defaults.samplesToStop=40 steps.6.settings.samplesToStop=20" in f3l("inspect", finished).stdout
     folder = tmp_path / "runs"
