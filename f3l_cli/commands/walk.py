@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import signal
 import sys
 from pathlib import Path
 from typing import Optional
@@ -105,6 +106,14 @@ def _policy_engine(path: Path) -> str:
     from f3l_cli.runs.export import open_policy
 
     return str(open_policy(path).task_options.get("engine", described("engine")[0]))
+
+
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM during a walk: it stops the walk as Ctrl-C does, so the recording is closed, not torn."""
+
+
+def _terminated(signum, frame) -> None:
+    raise _Terminated
 
 
 def _real_time(inner, dt: float):
@@ -282,6 +291,7 @@ def walk(
     if gui:
         on_step = _real_time(on_step, episode.CONTROL_DT)
     typer.echo(f"walking {config.duration:g} s (s_frontal {s_frontal:+.3f}, s_lateral {s_lateral:+.3f}) ...", err=True)
+    sigterm = signal.signal(signal.SIGTERM, _terminated)
     try:
         result = episode.walk(config, on_step=on_step)
         summary = _summary(result, config.duration)
@@ -292,10 +302,11 @@ def walk(
             typer.echo("walking the same episode with the defaults ...", err=True)
             defaults = episode.walk(replace(config, params=dict(explicit), adapt=None))
             walks.append(("defaults", defaults))
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as stop:
         kept = f"; {record} holds the walk up to the stop" if record is not None else ""
-        raise Interrupted(f"walk stopped by Ctrl-C{kept}") from None
+        raise Interrupted(f"walk stopped by {'SIGTERM' if isinstance(stop, _Terminated) else 'Ctrl-C'}{kept}") from None
     finally:
+        signal.signal(signal.SIGTERM, sigterm)
         if recorder is not None:
             recorder.close()
     summary.update({"s_frontal": s_frontal, "s_lateral": s_lateral, "heading_goal": goal_text,

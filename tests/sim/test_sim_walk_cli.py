@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import time
+from types import SimpleNamespace
 
 import pytest
 
@@ -139,6 +140,24 @@ def test_a_walk_killed_mid_way_keeps_a_readable_recording(tmp_path):
     assert shown.returncode == 0 and "TRUNCATED" in shown.stdout and "no result" in shown.stdout
     info = json.loads(f3l("inspect", path, "--json", cwd=tmp_path).stdout)
     assert info["complete"] is False and info["walk"]["result"] is None and info["walk"]["steps"] > 0
+
+
+def test_sigterm_closes_a_walks_recording_as_ctrl_c_does(tmp_path, one_error_line):
+    """It left a torn recording (SIGINT closed it)."""
+    path = tmp_path / "t.mcap"
+    proc = subprocess.Popen([*F3L, "walk", "--duration", "600", "--record", path.name], cwd=tmp_path, env=ENV,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    end = time.time() + 240
+    while proc.poll() is None and not (path.exists() and sum(1 for _ in read_messages(path, "/walk_state"))) \
+            and time.time() < end:
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130
+    one_error_line(SimpleNamespace(returncode=proc.returncode, stderr=err), "walk stopped by SIGTERM",
+                   f"{path.name} holds the walk up to the stop")
+    info = json.loads(f3l("inspect", path, "--json", cwd=tmp_path).stdout)
+    assert info["complete"] is True and info["walk"]["result"] is None and info["walk"]["steps"] > 0
 
 
 @pytest.mark.parametrize("args, message", [
