@@ -34,6 +34,9 @@ log = logging.getLogger(__name__)
 
 
 MAX_LOGGED_TRACEBACKS = 5  # per session; every one is in the recording anyway
+GLOBAL_RNG_WARNING = ("warning: the task draws from numpy's global random state (np.random.*), which no seed "
+                      "of this run controls: the run will not repeat, nor a resume continue it the same way; "
+                      "give cost() a keyword rng and draw from it (f3l check-task shows the difference)")
 
 
 class StopSignals:
@@ -84,6 +87,7 @@ class Runner:
         self.replayed = 0
         self.evaluated = 0  # rollouts sent to the executor in this session (for the ETA)
         self.tracebacks = 0  # failing rollouts whose traceback went to the console log
+        self.warned_global_rng = False  # said once a session, at the first rollout that drew from it
 
     # -- the loop ----------------------------------------------------------------------------
     def run(self) -> None:
@@ -152,6 +156,9 @@ class Runner:
         loop, batch = a.loop, a.batch
         if batch is not None:
             outcomes = [f.result() for f in a.futures]
+            if not self.warned_global_rng and any(o.global_rng for o in outcomes):
+                self.warned_global_rng = True
+                (self.log.say if self.log is not None else log.warning)(GLOBAL_RNG_WARNING)
             if batch.test:
                 loop.tell_test(outcomes)
                 self.recorder.write(TEST, {"step": loop.step.id, "rollouts": loop.rollouts,

@@ -8,7 +8,10 @@ The seed is the rollout's place in the run's seed tree (``f3l_cli.f3l.step.task_
 whose ``cost`` (or ``summary``) takes a keyword ``rng`` is given
 ``numpy.random.default_rng(SeedSequence(seed[0], spawn_key=seed[1:]))``, built where the rollout
 runs, so its draws belong to the rollout and not to the process, the worker or the order of
-execution. A task without the keyword is called as before.
+execution. A task without the keyword is called as before. A task that draws from numpy's
+global generator (``np.random.rand``) instead has its outcome flagged (``global_rng``: the
+generator moved during the call), and a run warns once: no seed of the run controls those draws,
+so the run does not repeat. Warned, not refused: a task may seed that generator itself each call.
 """
 
 from __future__ import annotations
@@ -35,6 +38,7 @@ class Outcome:
     wall_s: float
     info: dict | None = None  # the task's `summary` beyond the cost (e.g. fell, thesis_cost)
     traceback: str | None = None  # where the task raised, when it did
+    global_rng: bool = False  # the task drew from numpy's global generator, which no seed of the run controls
 
 
 def generator(seed: Seed) -> np.random.Generator:
@@ -76,6 +80,12 @@ def cost_error(value) -> str | None:
     return None
 
 
+def _global_rng_position() -> tuple:
+    """Where numpy's global generator (``np.random.rand`` and the like) stands; a draw moves it."""
+    _, key, pos, has_gauss, gauss = np.random.get_state()
+    return key.tobytes(), pos, has_gauss, gauss
+
+
 def evaluate(task, state: tuple[float, ...], params: tuple[float, ...], seed: Seed | None = None) -> Outcome:
     """One rollout, with the task's faults turned into a failed outcome. A task with a
     ``summary(state, params) -> dict`` is asked that instead of ``cost``: its "cost" entry is
@@ -83,10 +93,12 @@ def evaluate(task, state: tuple[float, ...], params: tuple[float, ...], seed: Se
     With a seed, a method that takes ``rng`` gets the rollout's generator."""
     start = time.perf_counter()
     info = None
+    before = _global_rng_position()
     try:
         s, p = np.array(state, dtype=float), np.array(params, dtype=float)
         method, takes_rng, is_summary = entry_point(task)
         value = method(s, p, rng=generator(seed)) if takes_rng and seed is not None else method(s, p)
+        drew = _global_rng_position() != before
         if is_summary:
             info = dict(value)
             value = info.pop("cost")
@@ -96,5 +108,6 @@ def evaluate(task, state: tuple[float, ...], params: tuple[float, ...], seed: Se
     wall = time.perf_counter() - start
     error = cost_error(value)
     if error:
-        return Outcome(None, error, wall, info)
-    return Outcome(float(value), None, wall, info)  # a cost of 0 is valid here; learning refuses it (RolloutLoop.tell)
+        return Outcome(None, error, wall, info, global_rng=drew)
+    # a cost of 0 is valid here; learning refuses it (RolloutLoop.tell)
+    return Outcome(float(value), None, wall, info, global_rng=drew)

@@ -174,6 +174,30 @@ def test_graph_and_validate_outputs(project):
     assert resolved["steps"]["1"]["learn"]["bowl"]["settings"]["lambda"] == 2.0
 
 
+GLOBAL_NOISE = '''
+import numpy as np
+from mytask import Reach
+
+class GlobalNoise(Reach):
+    """Noise from numpy's global generator, which no seed of the run controls."""
+    def cost(self, state, params):
+        return super().cost(state, params) + 0.01 * np.random.rand()
+'''
+
+
+def test_a_task_drawing_from_numpys_global_generator_is_warned_about_once(project):
+    """It ran to COMPLETED without a word, and no two runs agree."""
+    folder, cwd = project
+    (folder / "noisy.py").write_text(GLOBAL_NOISE)
+    (folder / "noisy.yaml").write_text(STRUCTURE.replace("mytask:Reach", "noisy:GlobalNoise"))
+    short = ["--set", "steps.1.settings.samplesToStop=50"]
+    noisy = f3l("run", folder / "noisy.yaml", "--run-dir", cwd / "noisy", *short, cwd=cwd)
+    assert noisy.stderr.count("warning: the task draws from numpy's global random state") == 1, noisy.stderr
+    assert "give cost() a keyword rng" in (cwd / "noisy" / "console.log").read_text()
+    quiet = f3l("run", folder / "reach.yaml", "--run-dir", cwd / "quiet", *short, cwd=cwd)
+    assert "global random state" not in quiet.stderr
+
+
 CRASHY = '''
 import os
 from mytask import Reach
