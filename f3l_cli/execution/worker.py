@@ -11,10 +11,9 @@ from __future__ import annotations
 import os
 import signal
 import threading
-import time
 
 from f3l_cli.tasks.registry import TaskRef
-from f3l_cli.tasks.rollout import Outcome, Seed, evaluate
+from f3l_cli.tasks.rollout import Outcome, Seed, evaluate, exit_with
 
 _WORKER_TASK = None
 
@@ -22,21 +21,9 @@ _WORKER_TASK = None
 def _init_worker(ref: TaskRef, parent: int) -> None:
     # Ctrl-C is the parent's to handle: it checkpoints and tells the workers to stop.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    threading.Thread(target=_exit_with, args=(parent,), daemon=True).start()
+    threading.Thread(target=exit_with, args=(parent,), daemon=True).start()
     global _WORKER_TASK
     _WORKER_TASK = ref.build()
-
-
-def _exit_with(parent: int) -> None:
-    """A parent killed with -9 cannot stop its workers; they notice and stop themselves."""
-    while True:
-        time.sleep(0.5)
-        try:
-            os.kill(parent, 0)
-        except ProcessLookupError:
-            os._exit(0)
-        except PermissionError:  # the pid was reused by someone else's process
-            os._exit(0)
 
 
 def _run(state, params, seed: Seed | None = None) -> Outcome:

@@ -7,14 +7,21 @@ protocol's attributes, the options, pickling (workers rebuild the task from its 
 the signature; ``f3l run`` runs them before it starts. The others call the task with its
 default parameters on a few states across its ``state_space``: the cost is a finite number
 > 0, the same rng seed gives the same cost (and, for a task that takes none, the same call
-gives the same cost), and how long one rollout takes.
+gives the same cost), and how long one rollout takes. Those calls run in a child process, as a
+worker's would, each within a time limit: a task that ends its process (``os._exit``, a crash)
+or hangs fails the check that called it instead of taking the checker with it.
 """
 
 from __future__ import annotations
 
 import json
+import multiprocessing
+import os
 import pickle
+import signal
+import threading
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,9 +29,10 @@ import numpy as np
 from f3l_cli.errors import TaskError
 from f3l_cli.tasks.protocol import build_task
 from f3l_cli.tasks.registry import TaskRef, add_search_path, task_class
-from f3l_cli.tasks.rollout import cost_error, entry_point, generator
+from f3l_cli.tasks.rollout import cost_error, entry_point, exit_with, generator
 
 CHECK_SEED = 12345  # root of the generators the checks hand the task
+CALL_TIMEOUT = 120.0  # seconds one call may take by default (a full darwin_slopes episode takes ~25 s)
 
 
 @dataclass(frozen=True)
@@ -38,29 +46,38 @@ class Check:
         return f"{mark} {self.name}: {self.detail}"
 
 
-def check_task(performer: str, options: dict, search_path: tuple[str, ...] = (), *, call: bool = True) -> list[Check]:
+def check_task(performer: str, options: dict, search_path: tuple[str, ...] = (), *, call: bool = True,
+               timeout: float = CALL_TIMEOUT) -> list[Check]:
     """Every check, in order; with ``call=False`` only those that do not run the task."""
+    return list(run_checks(performer, options, search_path, call=call, timeout=timeout))
+
+
+def run_checks(performer: str, options: dict, search_path: tuple[str, ...] = (), *, call: bool = True,
+               timeout: float = CALL_TIMEOUT) -> Iterator[Check]:
+    """The checks one at a time, each as soon as it is made (``f3l check-task`` prints it then)."""
     add_search_path(*search_path)
     try:
         cls = task_class(performer)
     except TaskError as exc:
-        return [Check("protocol", False, str(exc))]
+        yield Check("protocol", False, str(exc))
+        return
     has_summary = callable(getattr(cls, "summary", None))
-    checks = [Check("protocol", True, f"{len(cls.state_space)} states, {len(cls.parameters)} parameters, "
-                    + ("summary() and cost()" if has_summary else "cost()"))]
+    yield Check("protocol", True, f"{len(cls.state_space)} states, {len(cls.parameters)} parameters, "
+                + ("summary() and cost()" if has_summary else "cost()"))
     try:
         task = build_task(cls, dict(options), performer)
     except TaskError as exc:
-        return checks + [Check("options", False, str(exc))]
-    checks.append(Check("options", True, f"built with {json.dumps(options, default=str) if options else 'no options'}"))
-    checks.append(_pickling(TaskRef(performer, dict(options), tuple(search_path)), task))
+        yield Check("options", False, str(exc))
+        return
+    yield Check("options", True, f"built with {json.dumps(options, default=str) if options else 'no options'}")
+    ref = TaskRef(performer, dict(options), tuple(search_path))
+    yield _pickling(ref, task)
     method, takes_rng, _ = entry_point(task)
     name = f"{method.__name__}()"
-    checks.append(Check("rng", True, f"{name} takes rng: each rollout gets its own generator" if takes_rng else
-                        f"{name} takes no rng: it must give the same cost for the same call"))
+    yield Check("rng", True, f"{name} takes rng: each rollout gets its own generator" if takes_rng else
+                f"{name} takes no rng: it must give the same cost for the same call")
     if call:
-        checks += _calls(task, takes_rng)
-    return checks
+        yield from _calls(ref, cls, takes_rng, timeout)
 
 
 def _pickling(ref: TaskRef, task) -> Check:
@@ -82,23 +99,29 @@ def probe_states(space: dict) -> np.ndarray:
     return np.array([(low + high) / 2, low, high, low + skew * (high - low)])
 
 
-def _calls(task, takes_rng: bool) -> list[Check]:
-    params = np.array(list(type(task).parameters.values()), dtype=float)
-    states = probe_states(type(task).state_space)
+def _calls(ref: TaskRef, cls: type, takes_rng: bool, timeout: float) -> list[Check]:
+    params = np.array(list(cls.parameters.values()), dtype=float)
+    states = probe_states(cls.state_space)
     values, problems, seconds = [], [], []
-    for k, state in enumerate(states):
-        value, problem, wall = _call(task, state, params, (CHECK_SEED, k) if takes_rng else None)
-        values.append(value)
-        seconds.append(wall)
-        if problem:
-            problems.append(f"at state {_fmt(state)}: {problem}")
-    if problems:
-        return [Check("cost", False, "; ".join(problems)),
-                Check("reproducible", None, "not checked: the cost check failed"),
-                Check("time", None, "not measured: the cost check failed")]
+    child = _Child(ref)
+    try:
+        for k, state in enumerate(states):
+            value, problem, wall = child.call(state, params, (CHECK_SEED, k) if takes_rng else None, timeout)
+            values.append(value)
+            seconds.append(wall)
+            if problem:
+                problems.append(f"at state {_fmt(state)}: {problem}")
+            if child.gone:
+                break
+        if problems:
+            return [Check("cost", False, "; ".join(problems)),
+                    Check("reproducible", None, "not checked: the cost check failed"),
+                    Check("time", None, "not measured: the cost check failed")]
+        again, problem, wall = child.call(states[0], params, (CHECK_SEED, 0) if takes_rng else None, timeout)
+    finally:
+        child.close()
     checks = [Check("cost", True, f"finite and > 0 at {len(states)} states with the default parameters "
                     f"({min(values):.6g} to {max(values):.6g})")]
-    again, problem, wall = _call(task, states[0], params, (CHECK_SEED, 0) if takes_rng else None)
     seconds.append(wall)
     if problem:
         checks.append(Check("reproducible", False, f"the second call at state {_fmt(states[0])}: {problem}"))
@@ -114,6 +137,54 @@ def _calls(task, takes_rng: bool) -> list[Check]:
     checks.append(Check("time", True, f"{1000 * float(np.mean(seconds)):.3g} ms per rollout "
                         f"(mean of {len(seconds)} calls)"))
     return checks
+
+
+class _Child:
+    """The task built in a process of its own, answering one call at a time: a call that ends
+    the process, or gets no answer within its time limit (the process is killed), is a problem
+    of that call, and ``gone`` says no further call can be made."""
+
+    def __init__(self, ref: TaskRef):
+        context = multiprocessing.get_context("forkserver")  # as the worker pool starts its processes
+        self.conn, theirs = context.Pipe()
+        self.process = context.Process(target=_serve, args=(ref, theirs, os.getpid()), daemon=True)
+        self.process.start()
+        theirs.close()
+        self.gone = False
+
+    def call(self, state, params, seed, timeout: float) -> tuple[float | None, str | None, float]:
+        start = time.perf_counter()
+        try:
+            self.conn.send((state, params, seed))
+            if not self.conn.poll(timeout):
+                self.close()
+                return None, f"no cost after {timeout:g} s (the time limit, --timeout); the call was stopped", timeout
+            return self.conn.recv()
+        except (EOFError, OSError):  # the other end is gone: the process ended
+            self.process.join(5)  # its exit status, not the kill's
+            self.close()
+            code = self.process.exitcode
+            how = f"signal {signal.Signals(-code).name}" if code is not None and code < 0 else f"exit status {code}"
+            return None, f"the task ended its process ({how}) instead of returning", time.perf_counter() - start
+
+    def close(self) -> None:
+        self.gone = True
+        self.conn.close()
+        if self.process.is_alive():
+            self.process.kill()
+        self.process.join()
+
+
+def _serve(ref: TaskRef, conn, parent: int) -> None:
+    """The child's side: build the task, then answer each call as :func:`_call` judges it."""
+    threading.Thread(target=exit_with, args=(parent,), daemon=True).start()
+    task = ref.build()
+    while True:
+        try:
+            state, params, seed = conn.recv()
+        except EOFError:
+            return
+        conn.send(_call(task, state, params, seed))
 
 
 def _call(task, state, params, seed) -> tuple[float | None, str | None, float]:

@@ -20,6 +20,7 @@ import functools
 import inspect
 import math
 import numbers
+import os
 import time
 import traceback
 from dataclasses import dataclass
@@ -78,6 +79,19 @@ def cost_error(value) -> str | None:
     if cost < 0:
         return f"task returned a negative cost ({cost}); costs must be > 0 to learn from"
     return None
+
+
+def exit_with(parent: int) -> None:
+    """Run in a thread of a process that makes rollouts for ``parent``: a parent killed with -9
+    cannot stop it, so it notices and stops itself (a task may be in a call that never ends)."""
+    while True:
+        time.sleep(0.5)
+        try:
+            os.kill(parent, 0)
+        except ProcessLookupError:
+            os._exit(0)
+        except PermissionError:  # the pid was reused by someone else's process
+            os._exit(0)
 
 
 def _global_rng_position() -> tuple:

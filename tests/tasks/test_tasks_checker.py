@@ -5,13 +5,16 @@ import os
 import subprocess
 import sys
 import textwrap
+import time
 
 import pytest
 
 from f3l_cli.tasks.checker import check_task
 
 TASKS = textwrap.dedent('''
+    import os
     import threading
+    import time
     import numpy as np
 
     class Good:
@@ -55,6 +58,14 @@ TASKS = textwrap.dedent('''
             super().__init__()
             self.lock = threading.Lock()
 
+    class EndsItsProcess(Good):
+        def cost(self, state, params, *, rng):
+            os._exit(3)   # a simulator that aborts
+
+    class Hangs(Good):
+        def cost(self, state, params, *, rng):
+            time.sleep(3600)
+
     class NoCost:
         state_space = {"s": (-1.0, 1.0)}
         parameters = {"a": 0.5}
@@ -89,9 +100,11 @@ def test_a_good_task_passes_every_check(folder):
     ("UnseededNoise", "reproducible", "accept a keyword rng"),
     ("Unpicklable", "picklable", "cannot be pickled"),
     ("NoCost", "protocol", "needs a method cost"),
+    ("EndsItsProcess", "cost", "at state (0, 1): the task ended its process (exit status 3)"),
+    ("Hangs", "cost", "at state (0, 1): no cost after 1 s (the time limit, --timeout)"),
 ])
 def test_each_kind_of_bad_task_fails_the_check_that_says_why(folder, name, check, why):
-    failed = _failed(folder, name)
+    failed = {c.name: c.detail for c in check_task(f"mytasks:{name}", {}, (str(folder),), timeout=1) if c.ok is False}
     assert list(failed) == [check] and why in failed[check]
 
 
@@ -108,6 +121,31 @@ def test_the_command_exits_0_only_when_all_pass(folder):
     assert bad.returncode == 1 and "Traceback" not in bad.stderr
     assert "FAIL cost: at state (0, 1): task returned a non-finite cost (nan)" in bad.stdout
     assert "SKIP reproducible" in bad.stdout and "1 of 7 checks failed (cost)" in bad.stderr
+
+
+def test_a_task_that_ends_its_process_or_hangs_is_reported_line_by_line(folder, tmp_path, one_error_line):
+    """check-task printed nothing for either: the task ran in its own process, its lines were held back."""
+    ends = subprocess.run([sys.executable, "-m", "f3l_cli", "check-task", "mytasks:EndsItsProcess"],
+                          capture_output=True, text=True, cwd=folder, env=ENV, timeout=120)
+    one_error_line(ends, "1 of 7 checks failed (cost)")
+    assert "FAIL cost: at state (0, 1): the task ended its process (exit status 3)" in ends.stdout
+    hangs = subprocess.run([sys.executable, "-m", "f3l_cli", "check-task", "mytasks:Hangs", "--timeout", "1"],
+                           capture_output=True, text=True, cwd=folder, env=ENV, timeout=120)
+    one_error_line(hangs, "1 of 7 checks failed (cost)")
+    assert "FAIL cost: at state (0, 1): no cost after 1 s" in hangs.stdout
+    with open(tmp_path / "out", "w") as out:  # a pipe to a file, not a terminal: lines still come one by one
+        waiting = subprocess.Popen([sys.executable, "-m", "f3l_cli", "check-task", "mytasks:Hangs"], stdout=out,
+                                   stderr=subprocess.DEVNULL, cwd=folder, env=ENV)
+    try:
+        end = time.time() + 60
+        while len((tmp_path / "out").read_text().splitlines()) < 4 and time.time() < end:
+            time.sleep(0.1)
+        assert waiting.poll() is None  # still waiting for the call, within its 120 s
+    finally:
+        waiting.kill()
+        waiting.wait(timeout=30)
+    assert [line.split(":")[0] for line in (tmp_path / "out").read_text().splitlines()] == [
+        "PASS protocol", "PASS options", "PASS picklable", "PASS rng"]
 
 
 def test_run_refuses_a_task_that_fails_the_cheap_checks(folder):
