@@ -24,7 +24,7 @@ import os
 import time
 import traceback
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, cast
 
 import numpy as np
 
@@ -96,8 +96,8 @@ def exit_with(parent: int) -> None:
 
 def _global_rng_position() -> tuple:
     """Where numpy's global generator (``np.random.rand`` and the like) stands; a draw moves it."""
-    _, key, pos, has_gauss, gauss = np.random.get_state()
-    return key.tobytes(), pos, has_gauss, gauss
+    state = cast(dict, np.random.get_state(legacy=False))  # a dict with legacy=False; typed as either
+    return state["state"]["key"].tobytes(), state["state"]["pos"], state["has_gauss"], state["gauss"]
 
 
 def evaluate(task, state: tuple[float, ...], params: tuple[float, ...], seed: Seed | None = None) -> Outcome:
