@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import signal
 import sys
 from pathlib import Path
 from typing import Optional
@@ -60,17 +61,14 @@ def _parse_heading(text: str):
     from f3l_cli.sim.episode import constant_heading, heading_schedule
 
     try:
-        if ":" not in text:
-            return constant_heading(float(text)), text
-        points = []
-        for part in text.split(","):
-            t, deg = part.split(":")
-            points.append((float(t), float(deg)))
+        pairs = [("0", text)] if ":" not in text else [part.split(":") for part in text.split(",")]
+        points = [(float(t), float(deg)) for t, deg in pairs]
     except ValueError:
         raise InputError(f"--heading-goal {text!r}: expected DEG or T:DEG,T:DEG,... (seconds:degrees)") from None
+    # checked here: a NaN goal reached the simulation, which then blamed PyBullet's state
     if any(not (math.isfinite(t) and math.isfinite(d)) or t < 0 for t, d in points):
-        raise InputError(f"--heading-goal {text!r}: times must be ≥ 0 and values finite")
-    return heading_schedule(points), text
+        raise InputError(f"--heading-goal {text!r}: degrees must be finite and times ≥ 0")
+    return (constant_heading(points[0][1]) if ":" not in text else heading_schedule(points)), text
 
 
 def _parse_pivot(text: str):
@@ -110,6 +108,14 @@ def _policy_engine(path: Path) -> str:
     return str(open_policy(path).task_options.get("engine", described("engine")[0]))
 
 
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM during a walk: it stops the walk as Ctrl-C does, so the recording is closed, not torn."""
+
+
+def _terminated(signum, frame) -> None:
+    raise _Terminated
+
+
 def _real_time(inner, dt: float):
     """An on_step callback that sleeps so the GUI shows the walk at real-time pace."""
     import time
@@ -122,26 +128,6 @@ def _real_time(inner, dt: float):
         deadline[0] += dt
         time.sleep(max(0.0, deadline[0] - time.perf_counter()))
     return paced
-
-
-def _check_writable(path: Path, flag: str) -> None:
-    """Refuse an output that cannot be written, by trying: open it for appending (a new file
-    is removed again), which is what the write will need, whoever runs it."""
-    if not path.parent.is_dir():
-        problem = "is not a folder" if path.parent.exists() else "does not exist"
-        raise InputError(f"{flag} {path}: folder {path.parent} {problem}")
-    if path.is_dir():
-        raise InputError(f"{flag} {path}: is a folder; name a file")
-    from f3l_cli.runs.rundir import refuse_replacing_run_files
-    refuse_replacing_run_files(path, flag)
-    existed = path.exists()
-    try:
-        with open(path, "ab"):
-            pass
-    except OSError as exc:
-        raise InputError(f"{flag} {path}: cannot be written ({exc.strerror or exc}); choose another place") from None
-    if not existed:
-        os.unlink(path)
 
 
 def _has_display() -> bool:
@@ -244,6 +230,7 @@ def walk(
     and normalized), speed."""
     from dataclasses import replace
 
+    from f3l_cli.runs.rundir import check_output
     from f3l_cli.sim import episode
     from f3l_cli.sim.feedback import FeedbackSwitches
     from f3l_cli.sim.model import URDF_FULL, URDF_RIGID_UPPER
@@ -268,7 +255,7 @@ def walk(
     if len({out.resolve() for _, out in named}) < len(named):
         raise InputError("--record, --plot and --json must name different files")
     for flag, out in named:
-        _check_writable(out, flag)
+        check_output(out, flag)
     if adapt and policy is None:
         raise InputError("--adapt needs --policy")
     if compare and policy is None:
@@ -304,6 +291,7 @@ def walk(
     if gui:
         on_step = _real_time(on_step, episode.CONTROL_DT)
     typer.echo(f"walking {config.duration:g} s (s_frontal {s_frontal:+.3f}, s_lateral {s_lateral:+.3f}) ...", err=True)
+    sigterm = signal.signal(signal.SIGTERM, _terminated)
     try:
         result = episode.walk(config, on_step=on_step)
         summary = _summary(result, config.duration)
@@ -314,10 +302,11 @@ def walk(
             typer.echo("walking the same episode with the defaults ...", err=True)
             defaults = episode.walk(replace(config, params=dict(explicit), adapt=None))
             walks.append(("defaults", defaults))
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as stop:
         kept = f"; {record} holds the walk up to the stop" if record is not None else ""
-        raise Interrupted(f"walk stopped by Ctrl-C{kept}") from None
+        raise Interrupted(f"walk stopped by {'SIGTERM' if isinstance(stop, _Terminated) else 'Ctrl-C'}{kept}") from None
     finally:
+        signal.signal(signal.SIGTERM, sigterm)
         if recorder is not None:
             recorder.close()
     summary.update({"s_frontal": s_frontal, "s_lateral": s_lateral, "heading_goal": goal_text,
