@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 from pydantic import BaseModel
 
+from f3l_cli.crkr.base import Unit
 from f3l_cli.crkr.ccmaes import CCmaEs, CCmaEsSettings
 from f3l_cli.crkr.creps import CReps, CRepsSettings
 from f3l_cli.crkr.settings import UnitSettings
@@ -20,7 +21,7 @@ from f3l_cli.crkr.unit import CrKR, CrKRPlusPlus
 from f3l_cli.errors import InputError, SettingsError
 
 DEFAULT_LEARNER = "crkr++"
-Learner = type[CrKRPlusPlus] | type[CrKR] | type[CReps] | type[CCmaEs]
+Learner = type[Unit]
 LEARNERS: dict[str, Learner] = {"crkr++": CrKRPlusPlus, "crkr": CrKR, "creps": CReps, "ccmaes": CCmaEs}
 SETTINGS: dict[str, type[BaseModel]] = {"crkr++": UnitSettings, "crkr": UnitSettings, "creps": CRepsSettings,
                              "ccmaes": CCmaEsSettings}

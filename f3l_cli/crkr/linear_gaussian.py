@@ -23,12 +23,19 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 from scipy.linalg import lstsq
 
+from f3l_cli.crkr.base import TrainResult, Unit, check_state, rng_from_state, rng_state
+from f3l_cli.crkr.expansions import (
+    Baseline,
+    Expansion,
+    baseline_from_arrays,
+    carried_arrays,
+    expansion_arrays,
+    expansion_kernels,
+    expansions_from_arrays,
+)
 from f3l_cli.crkr.features import feature_map
-from f3l_cli.crkr.kernels import kernel_from_dict
 from f3l_cli.crkr.settings import describe_validation_error
-from f3l_cli.crkr.unit import Baseline, CrKRPlusPlus, Expansion, TrainResult, _jsonable_rng_state, _rng_from_state
 from f3l_cli.errors import InputError, SettingsError
-from f3l_cli.storage import check_header
 
 STATE_FORMAT = "f3l-linear-gaussian-unit"
 STATE_VERSION = 1
@@ -113,11 +120,11 @@ def weighted_ridge(Phi: np.ndarray, Y: np.ndarray, w: np.ndarray, ridge: float,
     return W if prior is None else prior + W
 
 
-class LinearGaussianUnit:
+class LinearGaussianUnit(Unit):
     """Base of the peers: the policy, its sampling, its primitive and its saved state."""
 
-    kind = ""
     settings_class: type[PeerSettings] = PeerSettings
+    settings: PeerSettings
 
     def __init__(self, settings: PeerSettings, seed: int | None = None, *, rng: np.random.Generator | None = None,
                  baseline: Baseline | None = None):
@@ -136,24 +143,11 @@ class LinearGaussianUnit:
             self._adopt(baseline)
         self._start_policy()
 
-    @property
-    def dims(self) -> tuple[int, int]:
-        return self.settings.number_state_variables, self.settings.number_meta_parameters
-
     def _adopt(self, b: Baseline) -> None:
-        d, g = self.dims
-        for e in b.expansions:
-            if e.centres.shape[1] != d or e.weights.shape[1] != g:
-                raise InputError(f"baseline expansion maps {e.centres.shape[1]} states to {e.weights.shape[1]} "
-                                 f"parameters; this unit maps {d} to {g}")
+        self._check_baseline(b)
         self._expansions = list(b.expansions)
         self._carry = Baseline((), b.last_states, b.last_costs, b.pool_states, b.pool_costs, b.n_samples)
         self.n_samples = b.n_samples
-
-    # the boundary checks are CrKR++'s own (one definition): shapes, finiteness, costs > 0
-    _states = CrKRPlusPlus._states
-    _vector = CrKRPlusPlus._vector
-    _cost = CrKRPlusPlus._cost
 
     # -- subclass hooks
     def _start_policy(self) -> None:
@@ -190,32 +184,17 @@ class LinearGaussianUnit:
         """The deterministic policy: accumulated + Wᵀφ(s), (q, g)."""
         return self.accumulated_mean(states) + self.round_mean(states)
 
-    def sample(self, state) -> np.ndarray:
-        """A residual γ_res ~ N(Wᵀφ(s), Σ), (g,); execute accumulated_mean(s) + γ_res."""
-        Q = self._states(state)
-        if Q.shape[0] != 1:
-            raise InputError(f"sample takes one state, got {Q.shape[0]}; use sample_many for several")
-        return self._draw(Q)[0]
-
-    def sample_many(self, states) -> np.ndarray:
-        """One residual per row, all from the current policy, (q, g)."""
-        return self._draw(self._states(states))
-
     def _draw(self, Q: np.ndarray) -> np.ndarray:
+        """Residuals γ_res ~ N(Wᵀφ(s), Σ); execute accumulated_mean(s) + γ_res."""
         noise = self.rng.standard_normal((Q.shape[0], self.dims[1]))
         return self.features(Q) @ self.W + noise @ self.factor.T
 
     # -- learning
     def train(self, state, residual, cost) -> TrainResult:
         """Learn from one rollout (never rejected); ``round_closed`` says the policy was updated."""
-        s = self._states(state)
-        if s.shape[0] != 1:
-            raise InputError(f"train takes one state, got {s.shape[0]}")
-        res = self._vector(residual, self.dims[1], "residual")
-        c = self._cost(cost)
-        self.n_rollouts += 1
+        s, res, c = self._rollout(state, residual, cost)
         self.n_samples += 1
-        updated = self._learn(s[0], res, c)
+        updated = self._learn(s, res, c)
         self.n_updates += updated
         return TrainResult(True, None, c, False, updated)
 
@@ -244,35 +223,22 @@ class LinearGaussianUnit:
     # -- state: plain arrays + JSON, never pickle
     def state_dict(self) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         arrays, extra = self._extra_state()
-        arrays = {**arrays, "W": self.W.copy()}
-        for i, e in enumerate(self._expansions):
-            arrays[f"expansion{i}_centres"], arrays[f"expansion{i}_weights"] = e.centres, e.weights
         c = self._carry
-        for key in ("last_states", "last_costs", "pool_states", "pool_costs"):
-            if getattr(c, key) is not None:
-                arrays[key] = np.asarray(getattr(c, key), float)
+        arrays = {**arrays, "W": self.W.copy(), **expansion_arrays(self._expansions), **carried_arrays(c)}
         meta = {"format": STATE_FORMAT, "version": STATE_VERSION, "kind": self.kind,
-                "settings": self.settings.camel(), "rng": _jsonable_rng_state(self.rng),
-                "expansion_kernels": [e.kernel.to_dict() for e in self._expansions],
+                "settings": self.settings.camel(), "rng": rng_state(self.rng),
+                "expansion_kernels": expansion_kernels(self._expansions),
                 "carried_samples": int(c.n_samples), "n_samples": self.n_samples, "n_rollouts": self.n_rollouts,
                 "n_updates": self.n_updates, **extra}
         return arrays, meta
 
     @classmethod
     def from_state_dict(cls, arrays: dict[str, np.ndarray], meta: dict[str, Any]) -> "LinearGaussianUnit":
-        check_header(meta, STATE_FORMAT, STATE_VERSION, f"{cls.kind} unit state")
-        if meta.get("kind") != cls.kind:
-            raise InputError(f"this state is of a {meta.get('kind')} unit, not {cls.kind}")
-        unit = cls(cls.settings_class(**meta["settings"]), rng=_rng_from_state(meta["rng"]))
-        unit._expansions = [Expansion(kernel_from_dict(k), arrays[f"expansion{i}_centres"], arrays[f"expansion{i}_weights"])
-                            for i, k in enumerate(meta["expansion_kernels"])]
-        unit._carry = Baseline((), arrays.get("last_states"), arrays.get("last_costs"), arrays.get("pool_states"),
-                               arrays.get("pool_costs"), meta["carried_samples"])
+        check_state(meta, STATE_FORMAT, STATE_VERSION, cls.kind)
+        unit = cls(cls.settings_class(**meta["settings"]), rng=rng_from_state(meta["rng"]))
+        unit._expansions = list(expansions_from_arrays(arrays, meta["expansion_kernels"]))
+        unit._carry = baseline_from_arrays(arrays, (), meta["carried_samples"])
         unit.W = arrays["W"].copy()
         unit.n_samples, unit.n_rollouts, unit.n_updates = meta["n_samples"], meta["n_rollouts"], meta["n_updates"]
         unit._restore_extra(arrays, meta)
         return unit
-
-    # the same file as a CrKR++ unit's: an .npz of the arrays plus the JSON meta as uint8
-    save = CrKRPlusPlus.save
-    load = classmethod(CrKRPlusPlus.load.__func__)

@@ -2,7 +2,8 @@
 
 A primitive maps some of the structure's states to some of its parameters. Its learnable form
 is the engine's :class:`~f3l_cli.crkr.Baseline` (a sum of kernel expansions, each with its own
-kernel, plus the last round and pool a unit needs to continue). A merge through a user's
+kernel, plus the last round and pool a unit needs to continue), stored in the engine's one form
+for expansions (:mod:`f3l_cli.crkr.expansions`). A merge through a user's
 combining function, or a ⊕ over primitives that read different states, has no such form: it is
 kept as its parts and can be evaluated and fixed, but not learned further.
 """
@@ -16,7 +17,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from f3l_cli.crkr import Baseline, Expansion, kernel_from_dict
+from f3l_cli.crkr import Baseline
+from f3l_cli.crkr.expansions import (
+    baseline_from_arrays,
+    carried_arrays,
+    expansion_arrays,
+    expansion_kernels,
+    expansions_from_arrays,
+)
 from f3l_cli.errors import StoredFileError
 from f3l_cli.storage import check_header, read_npz, write_npz
 
@@ -63,15 +71,10 @@ class Primitive:
                       "combine": COLUMNS + ",".join(map(str, self.columns)) if self.columns else self.combine}
         if self.baseline is not None:
             b = self.baseline
-            meta["kernels"] = [e.kernel.to_dict() for e in b.expansions]
+            meta["kernels"] = expansion_kernels(b.expansions)
             meta["n_samples"] = int(b.n_samples)
-            for i, e in enumerate(b.expansions):
-                arrays[f"expansion{i}_centres"] = np.asarray(e.centres, float)
-                arrays[f"expansion{i}_weights"] = np.asarray(e.weights, float)
-            for key in ("last_states", "last_costs", "pool_states", "pool_costs"):
-                value = getattr(b, key)
-                if value is not None:
-                    arrays[key] = np.asarray(value, float)
+            arrays.update(expansion_arrays(b.expansions))
+            arrays.update(carried_arrays(b))
         meta["parts"] = []
         for j, part in enumerate(self.parts):
             sub_arrays, sub_meta = part.arrays()
@@ -88,11 +91,9 @@ class Primitive:
             raise StoredFileError(f"{what}: damaged header (no {', '.join(missing)})")
         baseline = None
         if "kernels" in meta:
-            d, g = len(meta["states"]), len(meta["parameters"])
-            exps = tuple(_stored_expansion(arrays, i, kernel_from_dict(k), d, g, what)
-                         for i, k in enumerate(meta["kernels"]))
-            baseline = Baseline(exps, arrays.get("last_states"), arrays.get("last_costs"),
-                                arrays.get("pool_states"), arrays.get("pool_costs"), int(meta["n_samples"]))
+            dims = len(meta["states"]), len(meta["parameters"])
+            exps = expansions_from_arrays(arrays, meta["kernels"], dims, what)
+            baseline = baseline_from_arrays(arrays, exps, int(meta["n_samples"]))
         parts = tuple(cls.from_arrays({k.split("/", 1)[1]: v for k, v in arrays.items() if k.startswith(f"part{j}/")}, m)
                       for j, m in enumerate(meta.get("parts", [])))
         combine = meta.get("combine", "oplus")
@@ -120,30 +121,3 @@ class Primitive:
     def load(cls, path: str | os.PathLike) -> "Primitive":
         arrays, meta = read_npz(path)
         return cls.from_arrays(arrays, meta)
-
-
-def _stored_expansion(arrays: dict[str, np.ndarray], i: int, kernel, d: int, g: int, what: str) -> Expansion:
-    """Expansion i, checked: its centres (n, d) and weights (·, g) present, finite, and as many
-    rows of weights as the kernel gives values over the centres (n for a kernel, fewer for a
-    peer's feature map)."""
-    out = []
-    for key, width in ((f"expansion{i}_centres", d), (f"expansion{i}_weights", g)):
-        if key not in arrays:
-            raise StoredFileError(f"{what}: damaged (array {key} is missing)")
-        a = arrays[key]
-        if a.ndim != 2 or a.shape[1] != width:
-            raise StoredFileError(f"{what}: damaged ({key} has shape {a.shape}; the primitive maps {d} "
-                                  f"state(s) to {g} parameter(s), so it needs (n, {width}))")
-        if not np.issubdtype(a.dtype, np.number) or not np.isfinite(a).all():
-            raise StoredFileError(f"{what}: damaged ({key} holds NaN, infinite or non-numeric values)")
-        out.append(a)
-    centres, weights = out
-    try:
-        with np.errstate(all="ignore"):
-            values = kernel.gram(np.zeros((1, d)), centres).shape[1]
-    except (ValueError, IndexError):
-        values = -1
-    if values != weights.shape[0]:
-        raise StoredFileError(f"{what}: damaged (expansion{i}'s {centres.shape[0]} centres give {max(values, 0)} "
-                              f"kernel values but its weights have {weights.shape[0]} rows)")
-    return Expansion(kernel, centres, weights)
