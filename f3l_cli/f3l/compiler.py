@@ -334,6 +334,13 @@ class _Compiler:
             if search.rollouts <= points:
                 self.p.add(self._place("search", sid), f"rollouts: {search.rollouts} walks only the incumbents of "
                            f"the {points} search points; give more than {points}, or fewer states")
+        if search is not None and isinstance(search.spread, dict):
+            wanted = [self.params[i] for name in st.learn if name in signatures for i in signatures[name].parameters]
+            missing, unknown = [p for p in wanted if p not in search.spread], sorted(set(search.spread) - set(wanted))
+            if missing or unknown:
+                self.p.add(self._place("search", sid), "spread: name a half-width for each parameter the step "
+                           f"learns, {', '.join(wanted)}" + (f"; missing {', '.join(missing)}" if missing else "")
+                           + (f"; not learned here: {', '.join(unknown)}" if unknown else ""))
         learned, fixed = [], []
         for i, name in enumerate(st.learn):
             if name not in signatures:

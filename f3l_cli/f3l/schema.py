@@ -8,6 +8,7 @@ framework's own and share the ``defaults``/``settings`` blocks with them.
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Any, Literal, Union
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, field_validator, model_serializer
@@ -39,8 +40,9 @@ class SearchSettings(_Model):
                           "(the first one at each point is the step's current mix itself).")
     states: int = Field(5, ge=1, le=50, description="Search points per free state variable (a grid over the "
                         "step's ranges, as the test grid).")
-    spread: float = Field(10.0, gt=0, allow_inf_nan=False, description="Half-width of the uniform draw around "
-                          "the current mix, per parameter of each learned primitive (the parameters' units).")
+    spread: float | dict[str, float] = Field(10.0, description="Half-width of the uniform draw around the "
+                                             "current mix, for every parameter of the learned primitives, or "
+                                             "one per parameter name (the parameters' units).")
     finalists: int = Field(3, ge=1, description="The best moves of each point that are walked again, "
                            "beside the point's incumbent.")
     recheck: int = Field(2, ge=0, description="Extra walks of the incumbent and of each finalist; the lowest "
@@ -48,6 +50,15 @@ class SearchSettings(_Model):
     hintCost: float | None = Field(None, gt=0, allow_inf_nan=False, description="The cost each winner is "
                                    "trained with as a hint (default: its mean measured cost). Lower is "
                                    "trusted more: a hint moves the mean by about 1 / (1 + lambda · cost).")
+
+    @field_validator("spread")
+    @classmethod
+    def _positive_spreads(cls, v):
+        widths = v.values() if isinstance(v, dict) else [v]
+        if not widths or not all(math.isfinite(w) and w > 0 for w in widths):
+            raise ValueError(f"a half-width is a finite number > 0, or a mapping of parameter names to such "
+                             f"numbers; got {v!r}")
+        return v
 
 
 class StepSettings(_Model):

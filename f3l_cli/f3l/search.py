@@ -5,7 +5,8 @@ drawn (docs/darwin_learning.md). So a step may first walk candidates at a grid o
 training states (``search: {rollouts, states, spread, ...}``, `SearchSettings`):
 
 1. at each search point, the step's current mix itself (the incumbent), then mixes whose learned
-   primitives' outputs are moved by draws uniform in ±spread per parameter, each walked once;
+   primitives' outputs are moved by draws uniform in ±spread per parameter (one spread, or one
+   per parameter name: a hip may need to move 40° where a knee needs 10), each walked once;
    candidate k walks point k mod P with move number k div P, so every move is walked across the
    step's states and neighbouring points' winners tend to be one move (the policy between them
    then blends like gaits, not unlike ones);
@@ -33,9 +34,14 @@ from f3l_cli.f3l.schema import SearchSettings
 class Search:
     """The candidates, their walks and the winners of one step's search."""
 
-    def __init__(self, settings: SearchSettings, points: np.ndarray, dims: list[int],
+    def __init__(self, settings: SearchSettings, points: np.ndarray, parameters: list[tuple[str, ...]],
                  seed_of: Callable[[int], np.random.SeedSequence]):
-        self.settings, self.points, self.dims, self._seed_of = settings, points, dims, seed_of
+        self.settings, self.points, self._seed_of = settings, points, seed_of
+        self.dims = [len(names) for names in parameters]
+        spread = settings.spread
+        #: each learned unit's half-widths, per parameter (None: the one spread for all)
+        self._spreads = None if not isinstance(spread, dict) else [np.array([spread[n] for n in names])
+                                                                    for names in parameters]
         #: every candidate's walked costs (a failed walk leaves none), in candidate order
         self.costs: list[list[float]] = [[] for _ in range(settings.rollouts)]
 
@@ -50,8 +56,10 @@ class Search:
         if move == 0:
             return [np.zeros(g) for g in self.dims]
         rng = np.random.default_rng(self._seed_of(move))
-        spread = self.settings.spread
-        return [rng.uniform(-spread, spread, g) for g in self.dims]
+        if self._spreads is None:
+            spread = self.settings.spread
+            return [rng.uniform(-spread, spread, g) for g in self.dims]
+        return [rng.uniform(-s, s) for s in self._spreads]
 
     def _ranked(self, point: int) -> list[tuple[float, int]]:
         """(mean cost, candidate) of the point's candidates that walked, best first."""

@@ -153,7 +153,7 @@ class RolloutLoop:
         self.searched, self.search_over = 0, True
         if self.settings.search is not None:
             self.search = Search(self.settings.search, test_grid(plan, step, self.settings.search.states),
-                                 [len(self._signature(u.primitive)[1]) for u in step.learn],
+                                 [self._signature(u.primitive)[1] for u in step.learn],
                                  lambda k: seed_sequence(plan.seed, step.id, SEARCH_STREAM, k))
             self.search_over = False
         if restore is None:

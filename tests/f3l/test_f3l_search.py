@@ -109,8 +109,29 @@ def test_the_winners_become_hints_of_every_learned_unit():
     assert loop.new_samples >= 60 and loop.done
 
 
+def test_a_spread_per_parameter_draws_each_parameter_within_its_own_half_width():
+    widths = {"O_hPitch": 12.0, "O_kPitch": 0.5, "O_aPitch": 4.0, "O_aRoll": 2.0}
+    per_name = plan_of(STRUCTURE.replace("spread: 4.0,", "spread: " + json.dumps(widths) + ","))
+    loop = RolloutLoop(per_name, per_name.step("1"), {}, TaskFrame(per_name))
+    moves = np.array([np.concatenate(loop.search.residuals(k)) for k in range(9, 9 * 400, 9)])
+    assert np.all(np.abs(moves) <= list(widths.values()))
+    np.testing.assert_allclose(np.abs(moves).max(axis=0), list(widths.values()), rtol=0.02)
+    # the same widths for all parameters draw what one spread draws
+    same = plan_of(STRUCTURE.replace("spread: 4.0,", "spread: " + json.dumps(dict.fromkeys(widths, 4.0)) + ","))
+    one, many = (RolloutLoop(p, p.step("1"), {}, TaskFrame(p)).search for p in (plan_of(), same))
+    for k in (9, 20, 63):
+        assert all(np.array_equal(a, b) for a, b in zip(one.residuals(k), many.residuals(k)))
+
+
 @pytest.mark.parametrize("change, fragment", [
     ("search: {rollouts: 64, states: 3, spred: 1,", "settings.search: spred: unknown key"),
+    ("search: {rollouts: 64, states: 3, spread: {O_hPitch: 4, O_kPitch: 1, O_aPitch: 1},",
+     "search: spread: name a half-width for each parameter the step learns, O_hPitch, O_kPitch, O_aPitch, "
+     "O_aRoll; missing O_aRoll"),
+    ("search: {rollouts: 64, states: 3, spread: {O_hPitch: 4, O_kPitch: 1, O_aPitch: 1, O_aRoll: 1, A_turn: 2},",
+     "not learned here: A_turn"),
+    ("search: {rollouts: 64, states: 3, spread: {O_hPitch: 0, O_kPitch: 1, O_aPitch: 1, O_aRoll: 1},",
+     "search: spread: "),
     ("search: {rollouts: 9, states: 3,", "search: rollouts: 9 walks only the incumbents of the 9 search points"),
     ("search: {rollouts: 64, states: 3, spread: -4.0,", "search: spread: "),
 ])
