@@ -17,6 +17,7 @@ from f3l_cli.crkr import UnitSettings
 from f3l_cli.crkr.learners import DEFAULT_LEARNER
 from f3l_cli.crkr.linear_gaussian import PeerSettings
 from f3l_cli.errors import StructureError
+from f3l_cli.f3l.grid import GridAxis
 from f3l_cli.f3l.mix import OPLUS
 from f3l_cli.f3l.schema import StepSettings
 
@@ -142,7 +143,7 @@ class Plan:
     result: tuple[tuple[str, str], ...]  # (primitive, version step id)
     search_path: tuple[str, ...] = ()  # where module:Name references are imported from
     evaluation_options: dict = field(default_factory=dict)  # task options for `f3l evaluate`
-    evaluation_grid: tuple[str, ...] = ()  # VAR=LO:HI:N specs for `f3l evaluate`
+    evaluation_grid: tuple[GridAxis, ...] = ()  # the structure's axes for `f3l evaluate`
 
     def step(self, step_id: str) -> Step:
         for s in self.steps:
@@ -169,5 +170,5 @@ class Plan:
             "result": {p: v for p, v in self.result},
         }
         if self.evaluation_options or self.evaluation_grid:
-            out["evaluation"] = {"options": self.evaluation_options, "grid": list(self.evaluation_grid)}
+            out["evaluation"] = {"options": self.evaluation_options, "grid": [a.spec for a in self.evaluation_grid]}
         return out

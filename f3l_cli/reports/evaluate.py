@@ -35,7 +35,7 @@ import yaml
 
 from f3l_cli.errors import Interrupted, StructureError
 from f3l_cli.execution.executor import make_executor
-from f3l_cli.f3l.compiler import MAX_GRID_CELLS, grid_axis
+from f3l_cli.f3l.grid import MAX_GRID_CELLS, GridAxis
 from f3l_cli.f3l.policy import Policy
 from f3l_cli.f3l.step import EVALUATION_STREAM, TaskFrame, task_seed
 from f3l_cli.reports import held_out
@@ -61,7 +61,7 @@ def parse_grid(policy: Policy, specs: list[str], repeats: int = 1) -> list[np.nd
     axes = []
     for name, (low, high) in zip(policy.states, policy.space):
         if name in given:
-            axes.append(given[name])
+            axes.append(given[name].points())
             continue
         lo, hi = ranges.get(name, (low, high))
         axes.append(np.array([lo]) if lo == hi else np.linspace(lo, hi, DEFAULT_POINTS))
@@ -76,8 +76,9 @@ def parse_grid(policy: Policy, specs: list[str], repeats: int = 1) -> list[np.nd
     return axes
 
 
-def _axes(policy: Policy, specs: list[str], where: str) -> dict[str, np.ndarray]:
-    out: dict[str, np.ndarray] = {}
+def _axes(policy: Policy, specs: list[str], where: str) -> dict[str, GridAxis]:
+    """The axes ``VAR=LO:HI:N`` given (the stored form of the structure's axes, or --grid), by state."""
+    out: dict[str, GridAxis] = {}
     for spec in specs:
         name, sep, rest = spec.partition("=")
         if not sep or name not in policy.states:
@@ -86,10 +87,9 @@ def _axes(policy: Policy, specs: list[str], where: str) -> dict[str, np.ndarray]
             raise StructureError(f"{where} {spec!r}: {name} is given twice; give each state once")
         low, high = policy.space[policy.states.index(name)]
         try:
-            lo, hi, n = grid_axis(rest, low, high)
+            out[name] = GridAxis.read(name, rest, low, high)
         except ValueError as exc:
             raise StructureError(f"{where} {spec!r}: {exc}") from None
-        out[name] = np.linspace(lo, hi, n)
     return out
 
 

@@ -40,7 +40,7 @@ def run_policy(path: str | Path, step: str | None = None) -> tuple[Policy, Plan,
         "fingerprints": {p.name: p.fingerprint() for p in primitives},
         "run_fingerprints": {n: v["sha256"] for n, v in fingerprints(plan, rd).items()},
         "training_ranges": ranges, "curves": curves(plan, rd),
-        "evaluation": {"options": plan.evaluation_options, "grid": list(plan.evaluation_grid)},
+        "evaluation": {"options": plan.evaluation_options, "grid": [a.spec for a in plan.evaluation_grid]},
         "search_path": list(plan.search_path),
         "test_ranges": {s.id: [list(r) for r in s.ranges] for s in plan.learn_steps},
     }

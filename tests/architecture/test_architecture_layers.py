@@ -4,7 +4,9 @@ subpackage or from a lower layer, so no two subpackages import each other, and t
 command line. Every import counts, also one inside a function. Inside a subpackage, the
 arrows between its modules point one way too: no import circle (module level, inside a function
 or under `TYPE_CHECKING`, all alike; only the implicit import of a module's parent package does
-not count)."""
+not count). Inside the framework, the compiler's passes point one way: a module of a pass imports
+from its own pass and earlier ones, never from a later one, and the framework's other modules
+(the records and helpers the passes use) import none of the compiler."""
 
 from __future__ import annotations
 
@@ -28,6 +30,19 @@ LAYERS = {
     "cli": 9, "__main__": 10,
 }
 TYPER_USERS = {"commands", "cli"}
+
+# The compiler's passes in order (f3l_cli/f3l/compiler/): a module of a pass may import from its
+# own pass or an earlier one, not from a later one. Before them all come the framework's other
+# modules (plan records, schema, YAML source, grid, ...), which import no module of the compiler.
+COMPILER = "f3l_cli.f3l.compiler"
+PASSES = [
+    ("problems", ("problems",)),                   # what every pass reports to
+    ("read", ("read",)),                           # --set and --seed applied, the form checked
+    ("names", ("task", "names")),                  # the task; states, parameters, primitives, the DAG
+    ("settings", ("settings", "space")),           # step and unit settings; ranges, hints, the grid
+    ("plan", ("versions", "steps", "assemble")),   # the steps, their versions, the result, the Plan
+    ("compile", ("__init__",)),                    # compile_file, compile_source: the passes in order
+]
 
 
 def owner(parts: tuple[str, ...]) -> str:
@@ -125,6 +140,75 @@ def circles(package: Path = PACKAGE) -> list[list[str]]:
         if m not in order:
             visit(m)
     return found
+
+
+def pass_rank(module: str) -> int | None:
+    """0 for a framework module outside the compiler, 1 + the pass's index for a compiler
+    module, None for a module of the compiler that no pass lists (or one outside the framework)."""
+    if module != "f3l_cli.f3l" and not module.startswith("f3l_cli.f3l."):
+        return None
+    if module != COMPILER and not module.startswith(COMPILER + "."):
+        return 0
+    name = module.removeprefix(COMPILER).removeprefix(".") or "__init__"
+    for rank, (_, modules) in enumerate(PASSES, start=1):
+        if name in modules:
+            return rank
+    return None
+
+
+def later_passes(package: Path = PACKAGE) -> list[str]:
+    """The imports inside the framework that reach a later pass of the compiler."""
+    wrong = []
+    for module, targets in module_imports(package).items():
+        rank = pass_rank(module)
+        if rank is None:
+            continue
+        for target in sorted(targets):
+            there = pass_rank(target)
+            if there is not None and there > rank:
+                wrong.append(f"{module} (pass {rank}) imports {target} (pass {there})")
+    return wrong
+
+
+def test_every_compiler_module_has_a_pass():
+    modules = [module_name(p) for p in sorted((PACKAGE / "f3l" / "compiler").rglob("*.py"))]
+    assert modules, "the compiler's modules moved: update PASSES"
+    missing = [m for m in modules if pass_rank(m) is None]
+    assert not missing, f"give these a pass in PASSES: {missing}"
+    listed = {f"{COMPILER}.{m}" if m != "__init__" else COMPILER for _, ms in PASSES for m in ms}
+    assert listed <= set(modules), f"PASSES lists modules that do not exist: {sorted(listed - set(modules))}"
+
+
+def test_the_compiler_s_passes_point_back():
+    wrong = later_passes()
+    assert not wrong, "imports of a later pass (move the shared part into an earlier pass):\n" + "\n".join(wrong)
+
+
+def test_framework_modules_are_short_and_say_their_job():
+    """Each module of the framework names its one job in its docstring and has at most 400 lines."""
+    for path in sorted((PACKAGE / "f3l").rglob("*.py")):
+        text = path.read_text(encoding="utf-8")
+        if path.name == "__init__.py" and not text.strip():
+            continue
+        assert ast.get_docstring(ast.parse(text)), f"{path}: no module docstring naming its job"
+        assert len(text.splitlines()) <= 400, f"{path}: {len(text.splitlines())} lines; split it"
+
+
+def test_the_check_finds_imports_of_a_later_pass(tmp_path):
+    """On a made-up package: the settings pass importing the plan pass (inside a function), and a
+    framework record importing a pass, are found; the plan pass importing the names pass, and
+    the entry point importing every pass, are not."""
+    compiler = tmp_path / "f3l" / "compiler"
+    compiler.mkdir(parents=True)
+    (tmp_path / "f3l" / "plan.py").write_text("from f3l_cli.f3l.compiler.read import read\n")
+    (compiler / "__init__.py").write_text("from f3l_cli.f3l.compiler import read, steps\n")
+    (compiler / "read.py").write_text("import f3l_cli.f3l.plan\n")
+    (compiler / "names.py").write_text("from f3l_cli.f3l.compiler.read import read\n")
+    (compiler / "steps.py").write_text("from f3l_cli.f3l.compiler.names import Names\n")
+    (compiler / "settings.py").write_text("def f():\n    from f3l_cli.f3l.compiler import steps\n")
+    assert later_passes(tmp_path) == [
+        "f3l_cli.f3l.compiler.settings (pass 4) imports f3l_cli.f3l.compiler.steps (pass 5)",
+        "f3l_cli.f3l.plan (pass 0) imports f3l_cli.f3l.compiler.read (pass 2)"]
 
 
 def test_every_subpackage_has_a_layer():

@@ -6,6 +6,7 @@ import pytest
 
 from f3l_cli.errors import StructureError
 from f3l_cli.f3l.compiler import compile_source
+from f3l_cli.f3l.grid import GridAxis
 from f3l_cli.f3l.yaml_source import load_text
 
 GOOD = """\
@@ -161,7 +162,7 @@ def test_an_oplus_merge_of_primitives_declaring_their_states_in_another_order_st
 
 def test_the_evaluation_block_is_checked_and_kept_in_the_resolved_structure():
     plan = compile_text(GOOD + 'evaluation: {options: {}, grid: {s_frontal: "-0.16:0.16:9"}}\n')
-    assert plan.evaluation_grid == ("s_frontal=-0.16:0.16:9",)
+    assert plan.evaluation_grid == (GridAxis("s_frontal", -0.16, 0.16, 9, "-0.16:0.16:9"),)
     assert plan.resolved()["evaluation"] == {"options": {}, "grid": ["s_frontal=-0.16:0.16:9"]}
     assert "evaluation" not in compile_text(GOOD).resolved()  # older run directories still match
     refused(GOOD + 'evaluation: {grid: {s_up: "0:1:3"}}\n', "evaluation.grid.s_up", "unknown state")
