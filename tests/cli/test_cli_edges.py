@@ -47,6 +47,51 @@ def test_walk_gui_without_a_display_says_so(tmp_path, one_error_line):
     one_error_line(done, "--gui needs a display", "--record")
 
 
+FLAT = '''
+class Flat:
+    state_space = {"s": (-1.0, 1.0)}
+    parameters = {"g": 0.0}
+    def cost(self, state, params):
+        return 0.5 + float(params[0]) ** 2
+'''
+FLAT_STRUCTURE = '''
+task: {performer: "flat:Flat"}
+defaults: {rolloutsPerRun: 20, testEvery: 20}
+primitives: {p: {states: [s], parameters: [g]}}
+steps: {"1": {learn: [p], settings: {samplesToStop: 20}}}
+'''
+
+
+@pytest.fixture(scope="module")
+def flat_run(tmp_path_factory):
+    """A finished run of a task that costs nothing to call, for the commands that read one."""
+    folder = tmp_path_factory.mktemp("flat")
+    (folder / "flat.py").write_text(FLAT)
+    (folder / "flat.yaml").write_text(FLAT_STRUCTURE)
+    assert f3l("run", "flat.yaml", "--run-dir", "run", cwd=folder).returncode == 0
+    return folder / "run"
+
+
+@pytest.mark.parametrize("command, flag", [(["evaluate", "RUN"], "--json"), (["evaluate", "RUN"], "--out"),
+                                           (["export", "RUN"], "-o"), (["bench", "crkr"], "--json"),
+                                           (["bench", "crkr"], "--plots")])
+def test_every_output_is_checked_before_the_work_naming_the_users_path(command, flag, flat_run, tmp_path,
+                                                                       one_error_line):
+    """They failed after the work, naming a `.tmp` path the user never gave."""
+    (tmp_path / "a_file").write_text("")
+    (tmp_path / "a_folder").mkdir()
+    args = [str(flat_run) if a == "RUN" else a for a in command]
+    if command[0] == "bench":
+        args += ["--rollouts", "60", "--split", "60"]
+    wrong = ("a_file", "is a file; name a folder") if flag in ("--out", "--plots") else \
+        ("a_folder", "is a folder; name a file")
+    for target, said in (wrong, ("a_file/x", "folder a_file is not a folder")):
+        done = f3l(*args, flag, target, cwd=tmp_path)
+        line = one_error_line(done, f"{flag} {target}: {said}")
+        assert ".tmp" not in line and done.stdout == "" and "mean cost" not in done.stderr  # before the work
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a_file", "a_folder"]
+
+
 # -- 9. messages that name the right culprit -------------------------------------------------------
 def test_setting_a_key_of_a_step_the_file_lacks_is_refused_naming_the_option(one_error_line):
     line = one_error_line(f3l("validate", STRUCTURE, "--set", "steps.9.settings.samplesToStop=3"),
@@ -69,6 +114,19 @@ def test_a_yaml_boolean_where_a_number_belongs_says_how_it_was_read(how, tmp_pat
     else:
         done = f3l("validate", STRUCTURE, "--set", "defaults.samplesToStop=off")
     one_error_line(done, "samplesToStop", "got false", "YAML reads yes/no/on/off")
+
+
+@pytest.mark.parametrize("edit, said", [
+    (("task: {performer: synthetic_robot}", "task: synthetic_robot"),
+     ["task: must be a mapping with performer (optional: options), got 'synthetic_robot'"]),
+    (('"2": {learn: [lateral], ranges: {s_frontal: 0, s_lateral: [-0.18, 0.18]}}', '"2":'),
+     ["steps.2: must be a mapping of after, learn, fixed", "got nothing"]),
+])
+def test_a_value_where_a_mapping_belongs_is_said_in_the_yamls_words(edit, said, tmp_path, one_error_line):
+    path = tmp_path / "s.yaml"
+    path.write_text(STRUCTURE.read_text().replace(*edit))
+    line = one_error_line(f3l("validate", path), *said)
+    assert "Spec" not in line  # not pydantic's TaskSpec, StepSpec
 
 
 TASKS = '''
