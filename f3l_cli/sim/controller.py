@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from typing import TypeVar
 
 import numpy as np
 
@@ -21,8 +22,11 @@ HYAW, HROLL, HPITCH, KPITCH, APITCH, AROLL = range(len(LEG_JOINTS))
 _LEGS = [(f"C_{leg}_hPitch", f"C_{leg}_kPitch", TURN_SIGN[leg], ROLL_FEEDBACK_SIGN[leg]) for leg in LEGS]
 
 
-def wrap(angle: float) -> float:
-    """An angle wrapped to (−π, π]."""
+Angle = TypeVar("Angle", float, np.ndarray)
+
+
+def wrap(angle: Angle) -> Angle:
+    """An angle wrapped to (−π, π] (or each of an array's, as `batch_controller` wraps them)."""
     return math.pi - (math.pi - angle) % (2 * math.pi)
 
 

@@ -26,7 +26,7 @@ from f3l_cli.sim.walker import ADAPT_STEPS, START_S, UPPER_BODY_POSTURE, Walker,
 
 __all__ = ["ADAPT_STEPS", "CONTROL_DT", "START_S", "UPPER_BODY_POSTURE", "Episode", "EpisodeConfig",
            "EpisodeResult", "Noise", "StepSample", "around_pivot", "constant_heading", "faced_slopes",
-           "heading_schedule", "walk"]
+           "heading_schedule", "recorded_result", "walk"]
 
 CONTROL_DT = cost_mod.CONTROL_DT
 
@@ -212,26 +212,33 @@ class Episode:
         """The finished episode's trajectory, fall and cost (runs what is left of it first)."""
         while self.step():
             pass
-        c = self.config
-        times = self._times
-        track_arr = np.array(self._track)
-        goals_arr = np.array(self._goals)
-        n_cycles = int(c.duration / cost_mod.T_CYCLE)
-        cycle_goals = goals_arr[:: cost_mod.CYCLE_STEPS][:n_cycles]
-        cycle_goals = np.pad(cycle_goals, (0, n_cycles - len(cycle_goals)), mode="edge")
-        directions = np.stack([np.cos(cycle_goals), np.sin(cycle_goals)], axis=1)
-        rewards = cost_mod.cycle_rewards(track_arr, directions, self.fall_step, n_cycles)
-        steps = np.diff(track_arr, axis=0)
-        intended = np.stack([np.cos(goals_arr[:-1]), np.sin(goals_arr[:-1])], axis=1)
-        return EpisodeResult(
-            times=np.array(times), track=track_arr, heights=np.array(self._heights),
-            headings=np.unwrap(np.array(self._headings)), goals=goals_arr, a_turn=np.array(self._a_turn),
-            joint_names=self.joint_names, joint_angles=np.array(self._angles), rewards=rewards,
-            fell=self.fall_step is not None,
-            fall_time=None if self.fall_step is None else self.fall_step * CONTROL_DT,
-            cost=cost_mod.episode_cost(rewards),
-            distance_forward=float(np.sum(steps * intended)) if len(steps) else 0.0,
-            sim_seconds=times[-1], wall_seconds=time.perf_counter() - self._wall0, profile=dict(self.profile))
+        return recorded_result(
+            self.config, times=np.array(self._times), track=np.array(self._track), heights=np.array(self._heights),
+            headings=np.array(self._headings), goals=np.array(self._goals), a_turn=np.array(self._a_turn),
+            joint_names=self.joint_names, joint_angles=np.array(self._angles), fall_step=self.fall_step,
+            wall_seconds=time.perf_counter() - self._wall0, profile=dict(self.profile))
+
+
+def recorded_result(config: EpisodeConfig, *, times: np.ndarray, track: np.ndarray, heights: np.ndarray,
+                    headings: np.ndarray, goals: np.ndarray, a_turn: np.ndarray, joint_names: tuple[str, ...],
+                    joint_angles: np.ndarray, fall_step: int | None, wall_seconds: float,
+                    profile: dict[str, float]) -> EpisodeResult:
+    """An episode's result from what it sensed at each control step up to its end (one row a
+    step): the rewards, fall and cost are computed here alone, wherever the episode ran (one at
+    a time or in a batch, `batch`)."""
+    n_cycles = int(config.duration / cost_mod.T_CYCLE)
+    cycle_goals = goals[:: cost_mod.CYCLE_STEPS][:n_cycles]
+    cycle_goals = np.pad(cycle_goals, (0, n_cycles - len(cycle_goals)), mode="edge")
+    directions = np.stack([np.cos(cycle_goals), np.sin(cycle_goals)], axis=1)
+    rewards = cost_mod.cycle_rewards(track, directions, fall_step, n_cycles)
+    steps = np.diff(track, axis=0)
+    intended = np.stack([np.cos(goals[:-1]), np.sin(goals[:-1])], axis=1)
+    return EpisodeResult(
+        times=times, track=track, heights=heights, headings=np.unwrap(headings), goals=goals, a_turn=a_turn,
+        joint_names=joint_names, joint_angles=joint_angles, rewards=rewards, fell=fall_step is not None,
+        fall_time=None if fall_step is None else fall_step * CONTROL_DT, cost=cost_mod.episode_cost(rewards),
+        distance_forward=float(np.sum(steps * intended)) if len(steps) else 0.0,
+        sim_seconds=float(times[-1]), wall_seconds=wall_seconds, profile=profile)
 
 
 def walk(config: EpisodeConfig, on_step: Callable[[StepSample], None] | None = None,

@@ -19,16 +19,28 @@ class PadForces:
 
     values: np.ndarray  # shape (2, 2, 2)
 
-    # Plain floats (cheaper than NumPy at this size), summed in the order NumPy sums these slices.
+    # Plain floats (cheaper than NumPy at this size).
     def front_minus_back(self) -> float:
-        left, right = self.values.tolist()  # each [side][front, back]
-        return ((((left[0][0] + left[1][0]) + right[0][0]) + right[1][0])
-                - (((left[0][1] + left[1][1]) + right[0][1]) + right[1][1]))
+        return front_minus_back(self.values.tolist())
 
     def left_minus_right(self) -> float:
-        left, right = self.values.tolist()
-        return ((((left[0][0] + left[0][1]) + right[0][0]) + right[0][1])
-                - (((left[1][0] + left[1][1]) + right[1][0]) + right[1][1]))
+        return left_minus_right(self.values.tolist())
+
+
+# Summed in the order NumPy sums these slices, over nested lists of floats or over arrays whose
+# leading axes are [leg][side][fore] (a batch of robots on a trailing axis: the same sums, elementwise).
+def front_minus_back(pads):
+    """Σ front − Σ back pad forces (N)."""
+    left, right = pads[0], pads[1]  # each [side][front, back]
+    return ((((left[0][0] + left[1][0]) + right[0][0]) + right[1][0])
+            - (((left[0][1] + left[1][1]) + right[0][1]) + right[1][1]))
+
+
+def left_minus_right(pads):
+    """Σ left − Σ right side pad forces (N)."""
+    left, right = pads[0], pads[1]
+    return ((((left[0][0] + left[0][1]) + right[0][0]) + right[0][1])
+            - (((left[1][0] + left[1][1]) + right[1][0]) + right[1][1]))
 
 
 @dataclass(frozen=True)
@@ -53,5 +65,9 @@ def ankle_roll(pads: PadForces, params: Mapping[str, float]) -> float:
 def direction(heading: float, heading_rate: float, goal: float,
               params: Mapping[str, float]) -> float:
     """Ȧ_turn = η_α (η_β (θ_goal − θ) − θ̇), θ in radians (degrees were unstable on slopes)."""
-    error = math.remainder(goal - heading, 2 * math.pi)
+    return turn_rate(math.remainder(goal - heading, 2 * math.pi), heading_rate, params)
+
+
+def turn_rate(error, heading_rate, params: Mapping[str, float]):
+    """`direction`'s Ȧ_turn from the heading error θ_goal − θ wrapped to [−π, π] (floats or arrays)."""
     return params["eta_alpha_direction"] * (params["eta_beta_direction"] * error - heading_rate)

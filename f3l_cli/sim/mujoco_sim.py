@@ -30,8 +30,9 @@ _log = logging.getLogger(__name__)
 mujoco.set_mju_user_warning(lambda message: _log.warning("MuJoCo: %s", message))
 
 _models: dict[bool, mujoco.MjModel] = {}
-_BAD_STATE = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
-                               mujoco.mjtWarning.mjWARN_BADQVEL)]
+#: the warnings with which MuJoCo reports (and resets) a non-finite state
+BAD_STATE = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
+                              mujoco.mjtWarning.mjWARN_BADQVEL)]
 
 
 def model(rigid_upper: bool) -> mujoco.MjModel:
@@ -75,19 +76,20 @@ class MujocoSimulation:
         m.opt.gravity[:] = terrain.gravity(0.0, 0.0)
         self.data = mujoco.MjData(m)
         body = lambda name: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name)  # noqa: E731
-        self._torso = body("torso")
+        # what `sense` reads, by address (a batch of robots, `mujoco_batch`, reads them alike)
+        self.torso = body("torso")
         self._names = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, i) for i in range(m.nbody)]
         hinges = [j for j in range(m.njnt) if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE]
         self.joint_names = tuple(mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, j) for j in hinges)
         self.joint_limits = {n: (float(m.jnt_range[j][0]), float(m.jnt_range[j][1]))
                              for n, j in zip(self.joint_names, hinges)}
-        self._qpos = [int(m.jnt_qposadr[j]) for j in hinges]
-        self._joint_qpos = dict(zip(self.joint_names, self._qpos))
+        self.qpos_adr = [int(m.jnt_qposadr[j]) for j in hinges]
+        self._joint_qpos = dict(zip(self.joint_names, self.qpos_adr))
         actuated = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_JOINT, int(m.actuator_trnid[a][0])) for a in range(m.nu)]
         if actuated != list(self.joint_names):
             raise SimulationError(f"the MJCF's actuators {actuated} are not its joints {self.joint_names}")
         sensor = lambda name: int(m.sensor_adr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, name)])  # noqa: E731
-        self._pad_adr = np.array([sensor(n) for leg in PAD_ORDER for side in leg for n in side])
+        self.pad_adr = np.array([sensor(n) for leg in PAD_ORDER for side in leg for n in side])
         self._pad_bodies = [body(n) for leg in PAD_ORDER for side in leg for n in side]
         self._r_foot = body("r_foot")
 
@@ -114,7 +116,7 @@ class MujocoSimulation:
         d = self.data
         d.ctrl[:] = velocities  # the actuators' force range is the servo's torque limit
         mujoco.mj_step(self.model, d, nstep=self._substeps)
-        if any(d.warning[w].number for w in _BAD_STATE):
+        if any(d.warning[w].number for w in BAD_STATE):
             raise SimulationError(f"MuJoCo's state diverged at t = {d.time:.3f} s (it reset the robot)")
 
     def sense(self) -> Sensed:
@@ -122,16 +124,16 @@ class MujocoSimulation:
         d = self.data
         qpos = d.qpos
         w, x, y, z = qpos[3:7].tolist()
-        rot = d.xmat[self._torso].reshape(3, 3)
-        pads = PadForces(d.sensordata[self._pad_adr].reshape(2, 2, 2))
-        return Sensed(qpos[self._qpos], qpos[0:3].copy(), np.array((x, y, z, w)),
+        rot = d.xmat[self.torso].reshape(3, 3)
+        pads = PadForces(d.sensordata[self.pad_adr].reshape(2, 2, 2))
+        return Sensed(qpos[self.qpos_adr], qpos[0:3].copy(), np.array((x, y, z, w)),
                       Imu(rpy(x, y, z, w), rot @ d.qvel[3:6]), pads, math.acos(max(-1.0, min(1.0, rot[2, 2]))))
 
     def link_transforms(self) -> list[tuple[str, str, tuple, tuple]]:
         m, d = self.model, self.data
-        out = [("world", "torso", tuple(d.xpos[self._torso]), tuple(_xyzw(d.xquat[self._torso])))]
+        out = [("world", "torso", tuple(d.xpos[self.torso]), tuple(_xyzw(d.xquat[self.torso])))]
         inv, pos, quat = np.empty(4), np.empty(3), np.empty(4)
-        for b in range(self._torso + 1, m.nbody):
+        for b in range(self.torso + 1, m.nbody):
             parent = int(m.body_parentid[b])
             mujoco.mju_negQuat(inv, d.xquat[parent])
             mujoco.mju_rotVecQuat(pos, d.xpos[b] - d.xpos[parent], inv)

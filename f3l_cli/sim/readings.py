@@ -43,3 +43,19 @@ class Sensed(NamedTuple):
     imu: Imu
     pads: PadForces
     tilt: float               # rad between the torso's z axis and the ground normal
+
+
+class SensedBatch(NamedTuple):
+    """What a batch of robots reads (`mujoco_batch`), one row a robot: the `Sensed` fields that
+    the walker and the fall rule use, each computed as `Sensed`'s."""
+
+    joint_angles: np.ndarray  # (n, joints) rad
+    torso_pos: np.ndarray     # (n, 3) m
+    heading: np.ndarray       # (n,) rad, `Imu.heading`
+    heading_rate: np.ndarray  # (n,) rad/s, `Imu.heading_rate`
+    pads: np.ndarray          # (n, 2, 2, 2) N, `PadForces.values`
+    tilt: np.ndarray          # (n,) rad
+
+    def rows(self, keep: np.ndarray) -> "SensedBatch":
+        """The readings of the robots `keep` (a mask or indices)."""
+        return SensedBatch(*(field[keep] for field in self))

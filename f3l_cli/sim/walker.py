@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -30,15 +31,21 @@ UPPER_BODY_POSTURE = {  # radians, servo convention (robots/darwin_op_facts.yaml
 }
 
 
-def blend(targets: Mapping[str, float], fraction: float) -> dict[str, float]:
+def blend(targets: Mapping[str, float | np.ndarray], fraction: float | np.ndarray) -> dict[str, Any]:
     """Every controller parameter `fraction` of the way from its default to its target (names
-    that are not controller parameters are ignored)."""
+    that are not controller parameters are ignored); targets and fraction may be arrays over a
+    batch's robots (`batch_walker`), each robot's then blended as one robot's."""
     params = dict(DEFAULTS)
     for name, target in targets.items():
         if name in params:
             base = DEFAULTS[name]
             params[name] = base + fraction * (target - base)
     return params
+
+
+def start_amplitude(t: float) -> float:
+    """The motions' amplitude (0 to 1) at t (s) while the gait starts from standing still."""
+    return min(1.0, t / START_S) if START_S > 0 else 1.0
 
 
 def faced_slopes(s_frontal: float, s_lateral: float, heading: float) -> tuple[float, float]:
@@ -101,7 +108,7 @@ class Walker:
             f_pitch=feedback.ankle_pitch(pads, params) if sw.ankle_pitch else 0.0,
             f_roll=feedback.ankle_roll(pads, params) if sw.ankle_roll else 0.0,
             a_turn_rate=feedback.direction(heading, rate, goal, params) if sw.direction else None,
-            amplitude=min(1.0, t / START_S) if START_S > 0 else 1.0)
+            amplitude=start_amplitude(t))
         target = self._target
         for slot, angle in zip(self._leg_slots, servo_targets(z).values()):
             target[slot] = angle
