@@ -12,12 +12,17 @@ Python floats, about 0.1 µs an element.
 from __future__ import annotations
 
 from collections.abc import Callable
+from itertools import repeat
 
 import numpy as np
 
 
 def elementwise(fn: Callable[..., float], *args) -> np.ndarray:
-    """`fn` (a `math` function of floats) on each element of its broadcast arguments."""
-    arrays = np.broadcast_arrays(*(np.asarray(a, float) for a in args))
-    values = map(fn, *(a.ravel().tolist() for a in arrays))
-    return np.fromiter(values, float, arrays[0].size).reshape(arrays[0].shape)
+    """`fn` (a `math` function of floats) on each element of its arguments: arrays of one shape,
+    or floats that hold for every element."""
+    arrays = [np.asarray(a, float) for a in args]
+    shape = next((a.shape for a in arrays if a.ndim), ())
+    if any(a.ndim and a.shape != shape for a in arrays):
+        raise ValueError(f"elementwise takes arrays of one shape, got {[a.shape for a in arrays]}")
+    values = map(fn, *(a.ravel().tolist() if a.ndim else repeat(float(a)) for a in arrays))
+    return np.fromiter(values, float, int(np.prod(shape))).reshape(shape)

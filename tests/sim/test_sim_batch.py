@@ -10,10 +10,16 @@ import pytest
 from f3l_cli.errors import InputError
 from f3l_cli.sim import episode
 from f3l_cli.sim.batch import EpisodeBatch, walk_batch
+from f3l_cli.sim.batch_controller import CpgBatch, offsets
+from f3l_cli.sim.batch_walker import WalkerBatch
+from f3l_cli.sim.controller import CpgController
+from f3l_cli.sim.defaults import DEFAULTS
 from f3l_cli.sim.episode_config import EpisodeConfig, Noise
-from f3l_cli.sim.feedback import FeedbackSwitches
+from f3l_cli.sim.feedback import FeedbackSwitches, PadForces
+from f3l_cli.sim.readings import Imu, Sensed, SensedBatch
 from f3l_cli.sim.servo import ServoModel
 from f3l_cli.sim.simulation import SimulationError
+from f3l_cli.sim.walker import Walker, blend
 
 MJ = dict(engine="mujoco")
 CONFIGS = [
@@ -82,3 +88,45 @@ def test_a_batch_refuses_what_it_cannot_run():
         EpisodeBatch([])
     with pytest.raises(InputError, match="episode configs"):
         walk_batch([{"duration_s": 1.0}])
+
+
+def test_the_batched_cpg_steps_as_the_single_one_to_the_bit():
+    rng = np.random.default_rng(0)
+    n = 6
+    targets = {name: DEFAULTS[name] * rng.uniform(0.5, 1.5, n) + rng.normal(0, 2, n) for name in DEFAULTS}
+    targets["sigma"] = np.abs(targets["sigma"]) + 0.1
+    batch, singles = CpgBatch(n), [CpgController(DEFAULTS) for _ in range(n)]
+    steered = np.arange(n) % 2 == 0
+    for step in range(400):
+        fraction = np.minimum(1.0, step / rng.integers(50, 300, n))
+        params = blend(targets, fraction)
+        f_pitch, f_roll, rate = rng.normal(0, 5, n), rng.normal(0, 5, n), rng.normal(0, 3, n)
+        amplitude = min(1.0, step / 250)
+        z = batch.step(0.008, params, offsets(params, n), f_pitch=f_pitch, f_roll=f_roll, a_turn_rate=rate,
+                       steered=steered, amplitude=amplitude)
+        for i, single in enumerate(singles):
+            one = {name: float(np.broadcast_to(v, (n,))[i]) for name, v in params.items()}
+            rows = single.step(0.008, one, f_pitch=f_pitch[i], f_roll=f_roll[i],
+                               a_turn_rate=rate[i] if steered[i] else None, amplitude=amplitude)
+            assert np.array_equal(z[i], rows) and batch.a_turn[i] == single.a_turn
+            assert np.array_equal(batch.phase[i], single.phase)
+
+
+def test_the_batched_walker_commands_as_the_single_one_to_the_bit():
+    joints = ("l_hip_yaw", "l_hip_roll", "l_hip_pitch", "l_knee", "l_ankle_pitch", "l_ankle_roll",
+              "r_hip_yaw", "r_hip_roll", "r_hip_pitch", "r_knee", "r_ankle_pitch", "r_ankle_roll")
+    limits = {name: (-1.5, 1.5) for name in joints}
+    configs = [CONFIGS[1], CONFIGS[4], CONFIGS[5], CONFIGS[2]]
+    batch, singles = WalkerBatch(configs, joints, limits), [Walker(c, joints, limits) for c in configs]
+    rng = np.random.default_rng(1)
+    for step in range(300):
+        t, n = step * 0.008, len(configs)
+        sensed = SensedBatch(rng.normal(0, 0.3, (n, 12)), rng.normal(0, 0.1, (n, 3)), rng.normal(0, 1, n),
+                             rng.normal(0, 0.5, n), rng.uniform(0, 8, (n, 2, 2, 2)), rng.uniform(0, 0.3, n))
+        goals, fractions = rng.normal(0, 0.5, n), [c.fade_fraction(t) for c in configs]
+        commands = batch.control(t, np.array(fractions), sensed, goals)
+        for i, (single, fraction) in enumerate(zip(singles, fractions)):
+            one = Sensed(sensed.joint_angles[i], sensed.torso_pos[i], np.zeros(4),
+                         Imu(np.array([0.0, 0.0, sensed.heading[i]]), np.array([0.0, 0.0, sensed.heading_rate[i]])),
+                         PadForces(sensed.pads[i]), sensed.tilt[i])
+            assert commands[i].tolist() == single.control(t, fraction, one, goals[i])
