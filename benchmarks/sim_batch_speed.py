@@ -8,12 +8,16 @@ Writes runs/sim_batch_speed.json and runs/sim_batch_speed.md (the Markdown table
 Each batch races one single `episode.walk` episode of the same config in the same process, on one
 core, the two taking turns every TURN control steps, so that the machine's load falls on both
 alike; each one's time counts its setup and its result. Every batched robot's cost is checked
-against the single episode's (they are the same to the bit, tests/sim/test_sim_batch.py).
+against the single episode's (they are the same to the bit, tests/sim/test_sim_batch.py). The
+physics-only ceiling is `mj_step` alone replaying the episode's recorded commands from its start
+(the same states: MuJoCo is deterministic), so "physics" in the profiles less the ceiling is the
+Python around the steps.
 """
 
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import os
 import platform
@@ -22,10 +26,38 @@ from pathlib import Path
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
+import mujoco  # noqa: E402
+
 from f3l_cli.sim import episode, mujoco_sim  # noqa: E402
 from f3l_cli.sim.batch import EpisodeBatch  # noqa: E402
+from f3l_cli.sim.cost import physics_substeps  # noqa: E402
 
 TURN = 25  # control steps per turn
+
+
+class RecordingMujoco(mujoco_sim.MujocoSimulation):
+    """MuJoCo keeping the velocity commands it is given, for the physics-only replay."""
+
+    def place(self, posture) -> None:
+        super().place(posture)
+        self.start, self.commands = copy.copy(self.data), []
+
+    def step(self, velocities, max_torque) -> None:
+        self.commands.append(list(velocities))
+        super().step(velocities, max_torque)
+
+
+def ceiling(config: episode.EpisodeConfig) -> float:
+    """Simulated seconds per CPU second of `mj_step` alone, replaying the episode's commands (on flat
+    ground, as the benchmark walks: the gravity it set stays)."""
+    sim = RecordingMujoco()
+    episode.walk(config, sim=sim)
+    m, d, substeps = sim.model, sim.start, physics_substeps(config.physics_hz)
+    c0 = time.process_time()
+    for command in sim.commands:
+        d.ctrl[:] = command
+        mujoco.mj_step(m, d, nstep=substeps)
+    return len(sim.commands) * episode.CONTROL_DT / (time.process_time() - c0)
 
 
 def clock() -> tuple[float, float]:
@@ -82,11 +114,13 @@ def main() -> int:
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})  # one core
     mujoco_sim.model(True)  # the one-time compilation, outside every timing
-    rows = []
+    rows, ceilings = [], {}
     for hz in args.rates:
         label = f"{hz:g} Hz, 50 iterations"
         config = episode.EpisodeConfig(duration_s=args.seconds, fade_s=0.0, physics_hz=hz, solver_iterations=50,
                                        engine="mujoco")
+        ceilings[label] = ceiling(config)
+        print(f"{label}: mj_step alone {ceilings[label]:.1f}x per CPU s", flush=True)
         for n in args.sizes:
             m = race(config, n)
             same = all(r.cost == m["single"]["results"][0].cost for r in m["batch"]["results"])
@@ -94,20 +128,21 @@ def main() -> int:
             rows[-2]["same_cost_as_single"] = same
             print(f"{label}, N = {n}: batch {rows[-2]['per_robot_cpu_speed']:.1f}x per robot per CPU s, single "
                   f"{rows[-1]['per_robot_cpu_speed']:.1f}x; same costs: {same}", flush=True)
-    lines = ["| physics | N | batch: sim s / CPU s per robot | single (racing it) | batch / single | batch: physics "
-             "| sensing | controller | other | single: physics | sensing | controller | other |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| physics | N | batch: sim s / CPU s per robot | single (racing it) | batch / single | mj_step alone "
+             "| batch / ceiling | batch: physics | sensing | controller | other | single: physics | sensing "
+             "| controller | other |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for b, s in zip(rows[::2], rows[1::2]):
-        fb, fs = b["shares"], s["shares"]
+        fb, fs, top = b["shares"], s["shares"], ceilings[b["physics"]]
         lines.append(f"| {b['physics']} | {b['n']} | {b['per_robot_cpu_speed']:.1f} | {s['per_robot_cpu_speed']:.1f} "
-                     f"| {b['per_robot_cpu_speed'] / s['per_robot_cpu_speed']:.2f}x "
+                     f"| {b['per_robot_cpu_speed'] / s['per_robot_cpu_speed']:.2f}x | {top:.1f} "
+                     f"| {b['per_robot_cpu_speed'] / top:.0%} "
                      f"| {fb['physics']:.0%} | {fb['sensing']:.0%} | {fb['controller']:.0%} | {fb['other']:.0%} "
                      f"| {fs['physics']:.0%} | {fs['sensing']:.0%} | {fs['controller']:.0%} | {fs['other']:.0%} |")
     table = "\n".join(lines)
     Path("runs").mkdir(exist_ok=True)
     Path("runs/sim_batch_speed.json").write_text(json.dumps(
         {"machine": platform.processor() or platform.machine(), "python": platform.python_version(),
-         "seconds": args.seconds, "turn_steps": TURN, "rows": rows}, indent=1))
+         "seconds": args.seconds, "turn_steps": TURN, "mj_step_alone": ceilings, "rows": rows}, indent=1))
     Path("runs/sim_batch_speed.md").write_text(table + "\n")
     print(table)
     return 0

@@ -69,14 +69,14 @@ class EpisodeBatch:
         self.joint_names = self.physics.joint_names
         self.walker = WalkerBatch(self.configs, self.joint_names, self.physics.joint_limits)
         self.physics.place(self.walker.posture)
-        self._goals = [c.heading_goal or constant_heading(0.0) for c in self.configs]
+        self._heading_goals = [c.heading_goal or constant_heading(0.0) for c in self.configs]
         self._n_steps = [int(round(c.duration / CONTROL_DT)) for c in self.configs]
         self._rows = np.arange(n)  # the robots still walking, in the walker's order
         self.step_index = 0
         self._results: dict[int, EpisodeResult | SimulationError] = {}
         length = max(self._n_steps) + 1
         self._track, self._heights = np.empty((n, length, 2)), np.empty((n, length))
-        self._headings, self._goal, self._a_turn = np.empty((n, length)), np.empty((n, length)), np.empty((n, length))
+        self._headings, self._goals, self._a_turn = np.empty((n, length)), np.empty((n, length)), np.empty((n, length))
         self._angles = np.empty((n, length, len(self.joint_names)))
         self.profile = {"physics": 0.0, "sensing": 0.0, "controller": 0.0}
 
@@ -91,15 +91,17 @@ class EpisodeBatch:
         sensed = self.physics.sense(rows)
         t1 = time.perf_counter()
         prof["sensing"] += t1 - t0
-        goals = np.array([self._goals[r](t, pos) for r, pos in zip(rows, sensed.torso_pos[:, :2])], float)
+        ids = rows.tolist()
+        goals = np.array([self._heading_goals[r](t, pos) for r, pos in zip(ids, sensed.torso_pos[:, :2])], float)
         self._track[rows, step] = sensed.torso_pos[:, :2]
         self._heights[rows, step] = sensed.torso_pos[:, 2]
-        self._headings[rows, step], self._goal[rows, step] = sensed.heading, goals
+        self._headings[rows, step], self._goals[rows, step] = sensed.heading, goals
         self._a_turn[rows, step], self._angles[rows, step] = self.walker.a_turn, sensed.joint_angles
         fell = [has_fallen(h, tilt) for h, tilt in zip(sensed.torso_pos[:, 2].tolist(), sensed.tilt.tolist())]
-        walking = np.array([not f and step < self._n_steps[r] for r, f in zip(rows, fell)], bool)
-        for r, f in zip(rows[~walking], np.array(fell, bool)[~walking]):
-            self._finish(r, step, step if f else None)
+        walking = np.array([not f and step < self._n_steps[r] for r, f in zip(ids, fell)], bool)
+        for r, f, going in zip(ids, fell, walking):
+            if not going:
+                self._finish(r, step, step if f else None)
         if not walking.all():
             rows, sensed, goals = rows[walking], sensed.rows(walking), goals[walking]
             self.walker.keep(walking)
@@ -114,7 +116,7 @@ class EpisodeBatch:
                     self.physics.set_slopes(r, fraction * c.s_frontal, fraction * c.s_lateral)
             diverged = self.physics.step(rows, velocities)
             prof["physics"] += time.perf_counter() - t2
-            for r in rows[diverged]:
+            for r in rows[diverged].tolist():
                 self._results[r] = SimulationError(f"MuJoCo's state diverged in the control step from t = {t:.3f} s "
                                                    "(it reset the robot)")
             if diverged.any():
@@ -130,7 +132,7 @@ class EpisodeBatch:
         self._results[r] = recorded_result(
             self.configs[r], times=np.arange(k) * CONTROL_DT, track=self._track[r, :k].copy(),
             heights=self._heights[r, :k].copy(), headings=self._headings[r, :k].copy(),
-            goals=self._goal[r, :k].copy(), a_turn=self._a_turn[r, :k].copy(), joint_names=self.joint_names,
+            goals=self._goals[r, :k].copy(), a_turn=self._a_turn[r, :k].copy(), joint_names=self.joint_names,
             joint_angles=self._angles[r, :k].copy(), fall_step=fall_step,
             wall_seconds=time.perf_counter() - self._wall0, profile=dict(self.profile))
 

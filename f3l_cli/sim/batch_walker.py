@@ -57,7 +57,10 @@ class NoiseBatch:
         self._rngs = [r for r, kept in zip(self._rngs, rows) if kept]
 
     def draw(self) -> dict[str, np.ndarray]:
-        """This step's noise by kind, [robot][value] (zero for a robot without that noise)."""
+        """This step's noise by kind, [robot][value] (zero for a robot without that noise; none
+        when no robot has any)."""
+        if not any(self._columns):
+            return {}
         if self._next == NOISE_BLOCK:
             for row, (rng, columns) in enumerate(zip(self._rngs, self._columns)):
                 if len(columns):
