@@ -11,6 +11,7 @@ Python floats, about 0.1 µs an element.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from itertools import repeat
 
@@ -25,4 +26,4 @@ def elementwise(fn: Callable[..., float], *args) -> np.ndarray:
     if any(a.ndim and a.shape != shape for a in arrays):
         raise ValueError(f"elementwise takes arrays of one shape, got {[a.shape for a in arrays]}")
     values = map(fn, *(a.ravel().tolist() if a.ndim else repeat(float(a)) for a in arrays))
-    return np.fromiter(values, float, int(np.prod(shape))).reshape(shape)
+    return np.fromiter(values, float, math.prod(shape)).reshape(shape)
