@@ -290,6 +290,11 @@ def walk(
         on_step = recorder.record
     if gui:
         on_step = _real_time(on_step, episode.CONTROL_DT)
+    reached = config.fade_fraction(config.duration)
+    if reached < 1.0:  # said before the walk: the slope and parameters never reach their targets
+        typer.echo(f"warning: the episode ends at {config.duration:g} s, before the {fade:g} s fade does: the "
+                   f"slope and the parameters reach {reached:.0%} of their targets (give --fade ≤ --duration)",
+                   err=True)
     typer.echo(f"walking {config.duration:g} s (s_frontal {s_frontal:+.3f}, s_lateral {s_lateral:+.3f}) ...", err=True)
     sigterm = signal.signal(signal.SIGTERM, _terminated)
     try:
@@ -309,7 +314,8 @@ def walk(
         signal.signal(signal.SIGTERM, sigterm)
         if recorder is not None:
             recorder.close()
-    summary.update({"s_frontal": s_frontal, "s_lateral": s_lateral, "heading_goal": goal_text,
+    summary.update({"s_frontal": s_frontal, "s_lateral": s_lateral, "fade_s": fade, "hold_s": hold,
+                    "faded_fraction": reached, "heading_goal": goal_text,
                     "params": config.params, "policy": str(policy) if policy else None,
                     "adapt": adapt_fn is not None, "ankle_feedback": not no_ankle_feedback,
                     "direction_feedback": not no_direction_feedback, "engine": engine, "physics_hz": physics_hz,

@@ -180,3 +180,13 @@ def test_an_absurd_walk_duration_is_refused_with_its_bound(args, said, tmp_path,
     done = f3l("walk", *args, "--record", "w.mcap", cwd=tmp_path)  # ran silently for ever
     one_error_line(done, *said)
     assert done.stdout == "" and "walking" not in done.stderr and not (tmp_path / "w.mcap").exists()
+
+
+def test_a_walk_that_ends_before_its_fade_says_how_far_the_slope_got(tmp_path):
+    done = f3l("walk", "--s-frontal", "0.1", "--fade", "50", "--duration", "2", "--json", "w.json", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "warning: the episode ends at 2 s, before the 50 s fade does" in done.stderr and "4%" in done.stderr
+    summary = json.loads((tmp_path / "w.json").read_text())
+    assert (summary["fade_s"], summary["faded_fraction"]) == (50.0, pytest.approx(0.04))
+    whole = f3l("walk", "--fade", "1", "--duration", "2", cwd=tmp_path)
+    assert "warning" not in whole.stderr and json.loads(whole.stdout)["faded_fraction"] == 1.0
