@@ -184,9 +184,9 @@ def test_the_compiler_s_passes_point_back():
     assert not wrong, "imports of a later pass (move the shared part into an earlier pass):\n" + "\n".join(wrong)
 
 
-def test_framework_modules_are_short_and_say_their_job():
-    """Each module of the framework names its one job in its docstring and has at most 400 lines."""
-    for path in sorted((PACKAGE / "f3l").rglob("*.py")):
+def test_every_module_is_short_and_says_its_job():
+    """Each module of the package names its one job in its docstring and has at most 400 lines."""
+    for path in sorted(PACKAGE.rglob("*.py")):
         text = path.read_text(encoding="utf-8")
         if path.name == "__init__.py" and not text.strip():
             continue
