@@ -39,9 +39,9 @@ class Search:
         self.settings, self.points, self._seed_of = settings, points, seed_of
         self.dims = [len(names) for names in parameters]
         spread = settings.spread
-        #: each learned unit's half-widths, per parameter (None: the one spread for all)
-        self._spreads = None if not isinstance(spread, dict) else [np.array([spread[n] for n in names])
-                                                                    for names in parameters]
+        #: each learned unit's half-widths, per parameter (one width for all where spread is a number)
+        self._spreads: list[np.ndarray] | float = spread if not isinstance(spread, dict) else [
+            np.array([spread[n] for n in names]) for names in parameters]
         #: every candidate's walked costs (a failed walk leaves none), in candidate order
         self.costs: list[list[float]] = [[] for _ in range(settings.rollouts)]
 
@@ -56,9 +56,8 @@ class Search:
         if move == 0:
             return [np.zeros(g) for g in self.dims]
         rng = np.random.default_rng(self._seed_of(move))
-        if self._spreads is None:
-            spread = self.settings.spread
-            return [rng.uniform(-spread, spread, g) for g in self.dims]
+        if isinstance(self._spreads, float):
+            return [rng.uniform(-self._spreads, self._spreads, g) for g in self.dims]
         return [rng.uniform(-s, s) for s in self._spreads]
 
     def _ranked(self, point: int) -> list[tuple[float, int]]:
