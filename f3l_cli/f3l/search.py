@@ -65,9 +65,12 @@ class Search:
         return sorted((float(np.mean(c)), k) for k, c in enumerate(self.costs) if c and self.point(k) == point)
 
     def _finalists_of(self, point: int) -> list[int]:
-        """The point's incumbent (if it walked) and its `finalists` best moves, in that order."""
-        ranked = [k for _, k in self._ranked(point)]
-        return [k for k in ranked if k == point] + [k for k in ranked if k != point][: self.settings.finalists]
+        """The point's incumbent (if it walked) and its `finalists` best moves by their first walk,
+        in that order: fixed once the first walks are told, so the rechecks already told never
+        reorder the ones to come."""
+        first = sorted((c[0], k) for k, c in enumerate(self.costs) if c and self.point(k) == point)
+        moves = [k for _, k in first if k != point][: self.settings.finalists]
+        return [k for _, k in first if k == point] + moves
 
     def _finalists(self) -> list[int]:
         best = [k for p in range(len(self.points)) for k in self._finalists_of(p)]

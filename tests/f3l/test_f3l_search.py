@@ -91,6 +91,32 @@ def test_the_search_walks_incumbents_and_draws_then_rechecks_the_finalists():
     assert sum(k >= 9 for k, _ in winners.values()) >= 5  # most points found a better mix
 
 
+def test_rechecks_that_come_out_worse_do_not_reorder_the_rechecks_to_come():
+    """A noisy task: every walk after a candidate's first costs 5 more. The rechecks are still the
+    incumbent and the two best first walks of each point, twice each, and the winner the lowest
+    mean among them (a candidate walked once never wins, though its one walk costs least)."""
+    plan = plan_of()
+    loop = RolloutLoop(plan, plan.step("1"), {}, TaskFrame(plan))
+    task, walked, told = SyntheticRobot(), {}, []
+    from f3l_cli.tasks.rollout import Outcome
+    while not loop.search_over:
+        batch = loop.ask()
+        costs = []
+        for k, (s, p) in zip(batch.search, batch.jobs):
+            costs.append(task.cost(np.array(s), np.array(p)) + 5.0 * (k in walked))
+            walked.setdefault(k, []).append(costs[-1])
+        loop.tell(batch, [Outcome(c, None, 0.0) for c in costs])
+        told += batch.search
+    rechecks = told[64:]
+    assert len(rechecks) == 9 * 3 * 2
+    for p in range(9):
+        best = sorted((walked[k][0], k) for k in range(p + 9, 64, 9))[:2]
+        assert sorted(k for k in rechecks if k % 9 == p) == sorted([p, best[0][1], best[1][1]] * 2)
+        rechecked = {k: np.mean(walked[k]) for k in (p, best[0][1], best[1][1])}
+        winner = dict((k % 9, k) for k, _ in loop.search.winners())[p]
+        assert winner == min(rechecked, key=rechecked.get) and len(walked[winner]) == 3
+
+
 def test_the_winners_become_hints_of_every_learned_unit():
     plan = plan_of()
     step = plan.step("1")
