@@ -291,7 +291,7 @@ def walk(
     if gui:
         on_step = _real_time(on_step, episode.CONTROL_DT)
     reached = config.fade_fraction(config.duration)
-    if reached < 1.0:  # said before the walk: the slope and parameters never reach their targets
+    if reached < 1.0 and (s_frontal or s_lateral or config.params or adapt_fn):  # something fades, not all the way
         typer.echo(f"warning: the episode ends at {config.duration:g} s, before the {fade:g} s fade does: the "
                    f"slope and the parameters reach {reached:.0%} of their targets (give --fade ≤ --duration)",
                    err=True)

@@ -190,3 +190,5 @@ def test_a_walk_that_ends_before_its_fade_says_how_far_the_slope_got(tmp_path):
     assert (summary["fade_s"], summary["faded_fraction"]) == (50.0, pytest.approx(0.04))
     whole = f3l("walk", "--fade", "1", "--duration", "2", cwd=tmp_path)
     assert "warning" not in whole.stderr and json.loads(whole.stdout)["faded_fraction"] == 1.0
+    flat = f3l("walk", "--duration", "2", cwd=tmp_path)  # nothing fades on flat ground with the defaults
+    assert flat.returncode == 0 and "warning" not in flat.stderr
