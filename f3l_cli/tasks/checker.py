@@ -17,7 +17,7 @@ from __future__ import annotations
 import json
 import multiprocessing
 import os
-import pickle
+import pickle  # only to check, in memory, that a task survives the process pool's transport; nothing stored or read
 import signal
 import threading
 import time
