@@ -47,6 +47,8 @@ class SearchSettings(_Model):
                            "beside the point's incumbent.")
     recheck: int = Field(2, ge=0, description="Extra walks of the incumbent and of each finalist; the lowest "
                          "mean cost among them wins.")
+    margin: float = Field(0.0, ge=0, lt=1, description="A move replaces the incumbent at a point only if its "
+                          "mean cost is below (1 - margin) times the incumbent's (0: any lower mean).")
     hintCost: float | None = Field(None, gt=0, allow_inf_nan=False, description="The cost each winner is "
                                    "trained with as a hint (default: its mean measured cost). Lower is "
                                    "trusted more: a hint moves the mean by about 1 / (1 + lambda · cost).")

@@ -15,7 +15,10 @@ training states (``search: {rollouts, states, spread, ...}``, `SearchSettings`):
    mix only by beating it over as many walks);
 3. each point's rechecked candidate with the lowest mean cost becomes a hint of every learned
    unit (a candidate walked once never wins against rechecked ones: its one walk is the lucky
-   draw the rechecks guard against).
+   draw the rechecks guard against); with a ``margin``, a move wins only if its mean is below
+   (1 − margin) × the incumbent's, so that gains within the walks' noise keep the current gait
+   (three walks cannot tell a gait that never falls from one that falls one time in three, and
+   neighbouring points' different moves blend into gaits nobody walked).
 
 Every search rollout is one of the step's rollouts, drawn from the seed tree, recorded,
 counted, checkpointed and replayed on resume like the others; the search's state is the costs
@@ -96,13 +99,19 @@ class Search:
 
     def winners(self) -> list[tuple[int, float]]:
         """(candidate, mean cost) of each point that had a walk: the lowest mean cost there, among
-        its rechecked candidates when there are rechecks."""
+        its rechecked candidates when there are rechecks, unless it is a move within the margin
+        of the incumbent (then the incumbent)."""
         out = []
         for p in range(len(self.points)):
             ranked = self._ranked(p)
             if self.settings.recheck:
                 final = set(self._finalists_of(p))
                 ranked = [(c, k) for c, k in ranked if k in final]
-            if ranked:
-                out.append((ranked[0][1], ranked[0][0]))
+            if not ranked:
+                continue
+            cost, best = ranked[0]
+            incumbent = [c for c, k in ranked if k == p]
+            if incumbent and cost >= (1 - self.settings.margin) * incumbent[0]:
+                cost, best = incumbent[0], p
+            out.append((best, cost))
         return out

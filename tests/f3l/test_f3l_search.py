@@ -117,6 +117,33 @@ def test_rechecks_that_come_out_worse_do_not_reorder_the_rechecks_to_come():
         assert winner == min(rechecked, key=rechecked.get) and len(walked[winner]) == 3
 
 
+def test_a_margin_keeps_the_incumbent_unless_a_move_beats_it_by_that_fraction():
+    """The same walks judged with margins: a point's best rechecked move wins only where its mean
+    is below (1 - margin) x the incumbent's mean; elsewhere the incumbent (the unmoved mix) does."""
+    from f3l_cli.f3l.search import Search
+    plan = plan_of()
+    loop = RolloutLoop(plan, plan.step("1"), {}, TaskFrame(plan))
+    drive(loop, until_search_over=True)
+    walked = loop.search
+    best = {p: min((np.mean(walked.costs[k]), k) for k in walked._finalists_of(p)) for p in range(9)}
+    ratios = sorted(best[p][0] / np.mean(walked.costs[p]) for p in range(9) if best[p][1] != p)
+    assert len(ratios) >= 3
+    margin = 1 - ratios[len(ratios) // 2]  # half of the moved points keep their move, the others not
+    judged = Search(walked.settings.model_copy(update={"margin": margin}), walked.points,
+                    [("O_hPitch", "O_kPitch", "O_aPitch"), ("O_aRoll",)], loop.search._seed_of)
+    judged.costs = walked.costs
+    winners = dict((k % 9, (k, c)) for k, c in judged.winners())
+    kept = 0
+    for p in range(9):
+        incumbent = np.mean(walked.costs[p])
+        if best[p][0] < (1 - margin) * incumbent:
+            assert winners[p] == (best[p][1], pytest.approx(best[p][0]))
+        else:
+            assert winners[p] == (p, pytest.approx(incumbent))
+            kept += best[p][1] != p
+    assert 1 <= kept < len(ratios)
+
+
 def test_the_winners_become_hints_of_every_learned_unit():
     plan = plan_of()
     step = plan.step("1")
@@ -160,6 +187,7 @@ def test_a_spread_per_parameter_draws_each_parameter_within_its_own_half_width()
      "search: spread: "),
     ("search: {rollouts: 9, states: 3,", "search: rollouts: 9 walks only the incumbents of the 9 search points"),
     ("search: {rollouts: 64, states: 3, spread: -4.0,", "search: spread: "),
+    ("search: {rollouts: 64, states: 3, margin: 1.0,", "search: margin: "),
 ])
 def test_a_search_that_cannot_be_meant_is_refused_by_validate(one_error_line, tmp_path, change, fragment):
     text = STRUCTURE.replace("search: {rollouts: 64, states: 3, spread: 4.0,", change)
