@@ -149,17 +149,7 @@ class UnitSettings(BaseModel):
         return self.standardize_pool_size > 0
 
     def camel(self) -> dict[str, Any]:
-        """The settings under the thesis' names, JSON-safe (infinities as the string "inf").
-
-        Settings added after the first run directories appear only when they differ from their
-        default, so that the runs resolved before them still resume (their resolved.json matches)."""
+        """The settings under the thesis' names, JSON-safe (infinities as the string "inf")."""
         out = self.model_dump(by_alias=True)
-        for name in ADDED_LATER:
-            field = type(self).model_fields[name]
-            if getattr(self, name) == field.default:
-                del out[str(field.alias)]
         return {k: ("inf" if isinstance(v, float) and math.isinf(v) else v) for k, v in out.items()}
 
-
-#: fields that `camel` leaves out at their default (see there)
-ADDED_LATER = ("hints_in_standardize_pool",)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, field_validator, model_serializer
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, field_validator
 from pydantic_core import PydanticCustomError
 
 from f3l_cli.crkr.learners import PEERS
@@ -94,16 +94,6 @@ class StepSettings(_Model):
                 "(at most {most} s, a day); leave rolloutTimeout out for no limit",
                 {"value": f"{value:g}", "most": f"{MAX_ROLLOUT_TIMEOUT:g}"})
         return value
-
-    @model_serializer(mode="wrap")
-    def _dump(self, handler):
-        # Written only when set: runs started before these settings existed stored their resolved
-        # structure without them, and must still compile to the same one when resumed.
-        data = handler(self)
-        for key in ("rolloutTimeout", "search"):
-            if getattr(self, key) is None:
-                data.pop(key, None)
-        return data
 
 
 STEP_SETTING_KEYS = frozenset(StepSettings.model_fields)

@@ -60,9 +60,26 @@ def describe(path: str | Path) -> dict:
            "sessions": len(info.get("sessions", [])), "provenance": info["provenance"], "steps": steps}
     if (rd.path / CONSOLE_LOG).exists():
         out["console_log"] = str(rd.path / CONSOLE_LOG)
+    out["plan"] = _plan(rd, plan, info)
     out["primitives"] = fingerprints(plan, rd)
     out["recording"] = _recording(rd, [s.id for s in plan.learn_steps], info)
     return out
+
+
+def _plan(rd: RunDir, plan, info: dict) -> dict:
+    """The plan the run follows, where it was read from, and whether the structure's copy (kept
+    for provenance, never read back) is as the run started."""
+    from f3l_cli.runs.rundir import PLAN_FILE
+    stored = (rd.path / PLAN_FILE).exists()
+    mix = {}
+    for step in plan.learn_steps:
+        mix[step.id] = {"learn": {u.primitive: u.source or "zero" for u in step.learn}, "fixed": dict(step.fixed),
+                        "hints": sum(0 if u.hints is None else len(u.hints[2]) for u in step.learn),
+                        "search": step.settings.search.rollouts if step.settings.search else 0}
+    return {"read_from": PLAN_FILE if stored else "structure.yaml, recompiled (a run from before plan.json)",
+            "structure_copy": rd.structure_copy(info), "task": plan.performer, "task_options": plan.task_options,
+            "states": list(plan.states), "parameters": len(plan.parameters), "learn_steps": mix,
+            "resolved": plan.resolved()}
 
 
 def _stored_file(path: str | Path) -> None:
@@ -125,6 +142,11 @@ def render(info: dict) -> str:
     git = info["provenance"].get("git", {})
     lines.append(f"  f3l {info['provenance']['packages'].get('f3l-cli')}, git {str(git.get('commit'))[:12]}"
                  f"{' (dirty)' if git.get('dirty') else ''}, python {info['provenance']['python']}")
+    plan = info["plan"]
+    options = ", ".join(f"{k}={v}" for k, v in plan["task_options"].items())
+    lines.append(f"  plan from {plan['read_from']}: task {plan['task']}{f' ({options})' if options else ''}, "
+                 f"{', '.join(plan['states'])} -> {plan['parameters']} parameters; "
+                 f"structure.yaml copy {plan['structure_copy']}")
     for sid, s in info["steps"].items():
         detail = ""
         if "rollouts" in s:
@@ -134,6 +156,12 @@ def render(info: dict) -> str:
         elif "checkpoint" in s:
             detail = f" checkpoint at rollout {s['checkpoint']['rollouts']}"
         lines.append(f"  step {sid:<6} {s['kind']:<6} {s['status']:<11}{detail}")
+        unit = plan["learn_steps"].get(sid)
+        if unit:
+            fixed = ", ".join(f"{p}@{v}" for p, v in unit["fixed"].items())
+            lines.append("    learns " + ", ".join(f"{p} (from {v})" for p, v in unit["learn"].items())
+                         + (f"; fixed {fixed}" if fixed else "") + (f"; {unit['hints']} hints" if unit["hints"] else "")
+                         + (f"; a search of {unit['search']} walks first" if unit["search"] else ""))
         if s.get("problem"):
             lines.append(f"    {s['problem']}")
     for name, p in info["primitives"].items():

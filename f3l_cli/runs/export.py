@@ -35,7 +35,7 @@ def run_policy(path: str | Path, step: str | None = None) -> tuple[Policy, Plan,
               for i, name in enumerate(plan.states)}
     source = {
         "run_dir": str(rd.path), "step": step, "exported": utc_now(), "structure_name": plan.name,
-        "structure": (rd.path / "structure.yaml").read_text(encoding="utf-8"),
+        "structure": structure_copy(rd),
         "resolved": plan.resolved(), "overrides": rd.info().get("overrides", []), "seed": plan.seed,
         "fingerprints": {p.name: p.fingerprint() for p in primitives},
         "run_fingerprints": {n: v["sha256"] for n, v in fingerprints(plan, rd).items()},
@@ -48,6 +48,15 @@ def run_policy(path: str | Path, step: str | None = None) -> tuple[Policy, Plan,
                  dict(plan.task_options), plan.task_states, plan.task_space, plan.task_parameters,
                  plan.task_defaults, source)
     return pol, plan, rd
+
+
+def structure_copy(rd: RunDir) -> str | None:
+    """The run's copy of its structure file (provenance only: the run reads its plan.json), None
+    where it was deleted."""
+    try:
+        return (rd.path / "structure.yaml").read_text(encoding="utf-8")
+    except FileNotFoundError:
+        return None
 
 
 def _why_unfinished(rd: RunDir) -> str:

@@ -5,8 +5,9 @@ Layout::
     RUN/
       run.json            status (RUNNING, INTERRUPTED, FAILED, COMPLETED), times, host, seed,
                           versions, git revision, command lines, resumes
-      structure.yaml      the structure as given (byte for byte)
+      structure.yaml      the structure as given (byte for byte; provenance, not read back)
       resolved.json       the structure with every default filled in
+      plan.json           the plan as data, which resume and every report read (f3l.plan_file)
       recording.mcap      rollouts, learning-curve points, step events, final primitives
       steps/ID/checkpoint.npz        the step's units and counters (latest; atomic)
       steps/ID/result/step.json      written last: the step is COMPLETED when result/ exists
@@ -23,6 +24,7 @@ the old or the new version. Nothing is pickled.
 # field types from its generated __new__, which cannot resolve them as strings.
 import datetime as _dt
 import fcntl
+import hashlib
 import json
 import os
 import platform
@@ -43,6 +45,7 @@ from f3l_cli.f3l.primitive import Primitive
 from f3l_cli.storage import check_header, read_npz, replacing, write_npz
 
 RUN_FORMAT = "f3l-run"
+PLAN_FILE = "plan.json"  # the plan as data (f3l.plan_file), the run's truth
 RUN_VERSION = 1
 PACKAGES = ("f3l-cli", "numpy", "scipy", "pydantic", "pyyaml", "mcap", "typer", "pybullet")
 
@@ -199,7 +202,7 @@ class RunDir:
                 raise RunDirError(f"{path} already holds a run; continue it with `f3l resume {path}` "
                                   "or choose another --run-dir")
             # a run killed before it wrote run.json leaves only these behind: reuse them
-            leftovers = {"lock", "steps", "structure.yaml", "resolved.json", "console.log"}
+            leftovers = {"lock", "steps", "structure.yaml", "resolved.json", PLAN_FILE, "console.log"}
             if path.exists() and any(p.name not in leftovers or (p.is_dir() and any(p.iterdir()))
                                      for p in path.iterdir()):
                 raise RunDirError(f"{path} is not empty; choose a new or empty --run-dir")
@@ -278,16 +281,31 @@ class RunDir:
         write_json(self.path / "run.json", info)
         return info
 
-    def start(self, structure_text: str, structure_name: str, resolved: dict, seed: int, overrides: list[str],
-              search_path: tuple[str, ...], argv: list[str], workers: int) -> None:
+    def start(self, structure_text: str, structure_name: str, resolved: dict, plan: dict, overrides: list[str],
+              argv: list[str], workers: int) -> None:
+        """The run's records: the structure's copy (provenance), its resolved form (to read), the
+        plan as data (what resume and every report read back) and run.json."""
         (self.path / "structure.yaml").write_text(structure_text, encoding="utf-8")
         write_json(self.path / "resolved.json", resolved)
+        write_json(self.path / PLAN_FILE, plan)
         write_json(self.path / "run.json", {
             "format": RUN_FORMAT, "version": RUN_VERSION, "status": "RUNNING", "name": resolved["name"],
-            "structure": structure_name, "seed": seed, "overrides": overrides, "search_path": list(search_path),
+            "structure": structure_name, "structure_sha256": hashlib.sha256(structure_text.encode()).hexdigest(),
+            "seed": plan["seed"], "overrides": overrides, "search_path": plan["search_path"],
             "started": utc_now(), "stopped": None, "sessions": [{"argv": argv, "started": utc_now(),
                                                                  "workers": workers, "pid": os.getpid()}],
             "provenance": provenance(), "error": None})
+
+    def structure_copy(self, info: dict) -> str:
+        """Whether structure.yaml (provenance only) is as the run started: unchanged, EDITED,
+        deleted, or kept (a run from before its hash was stored)."""
+        copy = self.path / "structure.yaml"
+        if not copy.exists():
+            return "deleted"
+        if info.get("structure_sha256") is None:
+            return "kept"
+        same = hashlib.sha256(copy.read_bytes()).hexdigest() == info["structure_sha256"]
+        return "unchanged" if same else "EDITED since the run started (the run follows plan.json)"
 
     def completed_steps(self) -> list[str]:
         steps = self.path / "steps"

@@ -10,16 +10,17 @@ import json
 import shlex
 from pathlib import Path
 
-from f3l_cli.errors import F3lError, Interrupted, RunDirError, TaskError
+from f3l_cli.errors import F3lError, Interrupted, RunDirError, StructureError, TaskError
 from f3l_cli.execution.executor import make_executor
 from f3l_cli.f3l.compiler import compile_file, compile_source
 from f3l_cli.f3l.plan import Plan
+from f3l_cli.f3l.plan_file import plan_from_data, plan_to_data
 from f3l_cli.f3l.yaml_source import key_path, load_text
 from f3l_cli.runs.console import NAME as CONSOLE_LOG
 from f3l_cli.runs.console import ConsoleLog
 from f3l_cli.runs.progress import StepProgress
 from f3l_cli.runs.run_log import RunRecorder, missing_rollouts, recorded
-from f3l_cli.runs.rundir import RunDir, read_json, utc_now
+from f3l_cli.runs.rundir import PLAN_FILE, RunDir, read_json, utc_now
 from f3l_cli.runs.runner import Runner, StopSignals, fingerprints, keep_for_resume
 from f3l_cli.tasks.registry import TaskRef
 
@@ -33,8 +34,8 @@ def start(structure: Path, *, out: Path | None, run_dir: Path | None, seed: int 
     rd = RunDir.create(plan.name, out=out, run_dir=run_dir)
     log = ConsoleLog(rd.path / CONSOLE_LOG)
     try:
-        rd.start(Path(structure).read_text(encoding="utf-8"), str(structure), plan.resolved(), plan.seed,
-                 list(overrides), plan.search_path, argv, workers)
+        rd.start(Path(structure).read_text(encoding="utf-8"), str(structure), plan.resolved(), plan_to_data(plan),
+                 list(overrides), argv, workers)
         log.keep(f"$ {shlex.join(argv)}")
         log.say(f"run directory: {rd.path}")
         recorder = RunRecorder.create(rd.recording)
@@ -57,17 +58,30 @@ def check_before_running(plan: Plan) -> None:
 
 
 def load_plan(rd: RunDir) -> Plan:
-    """Recompile the stored structure exactly as the run did, refusing if it now compiles differently."""
+    """The plan the run ran: its stored plan.json, read back as data (the YAML is never compiled
+    again, and its copy may be gone). A run started before plan.json existed is recompiled from
+    its copy of the structure, refused if that no longer compiles to its resolved.json."""
     info = rd.info()
+    path = rd.path / PLAN_FILE
+    if path.exists():
+        try:
+            plan = plan_from_data(read_json(path), str(path))
+        except StructureError as exc:
+            raise RunDirError(str(exc)) from None
+    else:
+        plan = _recompiled(rd, info)
+    if plan.seed != info["seed"]:
+        raise RunDirError(f"{rd.path}/run.json: seed {info['seed']}, but the run's plan has seed {plan.seed}: "
+                          "run.json was edited; put its seed back")
+    return plan
+
+
+def _recompiled(rd: RunDir, info: dict) -> Plan:
     text = (rd.path / "structure.yaml").read_text(encoding="utf-8")
     plan = compile_source(load_text(text, info["structure"]), info.get("overrides", []), info["seed"],
                           search_path=tuple(info.get("search_path") or ()))
     stored = read_json(rd.path / "resolved.json")
-    if stored.get("seed") != info["seed"]:
-        raise RunDirError(f"{rd.path}/run.json: seed {info['seed']}, but the run was resolved with seed "
-                          f"{stored.get('seed')} (resolved.json): run.json was edited; put its seed back")
-    now = json.loads(json.dumps(plan.resolved(), default=str))
-    differ = _differences(now, json.loads(json.dumps(stored, default=str)))
+    differ = differences(json.loads(json.dumps(plan.resolved(), default=str)), json.loads(json.dumps(stored, default=str)))
     if differ:
         raise RunDirError(f"{rd.path}: structure.yaml with run.json's overrides no longer compiles to the "
                           f"stored resolved.json (it differs at {', '.join(differ[:4])}"
@@ -77,14 +91,19 @@ def load_plan(rd: RunDir) -> Plan:
     return plan
 
 
-def _differences(a, b, path: tuple = ()) -> list[str]:
-    """Key paths at which two JSON documents differ."""
-    if isinstance(a, dict) and isinstance(b, dict):
+def differences(now, stored, path: tuple = ()) -> list[str]:
+    """Key paths at which a structure resolved today differs from one stored by an earlier f3l. A
+    setting only today's has is one added since, at its default (the earlier f3l refused a
+    structure that named it), and no difference; any other key counts both ways."""
+    if isinstance(now, dict) and isinstance(stored, dict):
+        added_since = "settings" in path
         out = []
-        for k in dict.fromkeys([*a, *b]):
-            out += [key_path(path + (k,))] if k not in a or k not in b else _differences(a[k], b[k], path + (k,))
+        for k in dict.fromkeys([*stored, *now]):
+            if k not in stored and added_since:
+                continue
+            out += [key_path(path + (k,))] if k not in now or k not in stored else differences(now[k], stored[k], path + (k,))
         return out
-    return [] if a == b else [key_path(path) or "(top level)"]
+    return [] if now == stored else [key_path(path) or "(top level)"]
 
 
 def resume(path: Path, *, workers: int | None, argv: list[str], progress: bool | None = None,
@@ -119,6 +138,9 @@ def resume(path: Path, *, workers: int | None, argv: list[str], progress: bool |
         raise
     log.keep(f"$ {shlex.join(argv)}")
     log.say(f"resuming {rd.path} (was {info['status']}; completed steps: {', '.join(completed) or 'none'})")
+    if rd.structure_copy(info).startswith("EDITED"):
+        log.say(f"note: {rd.path}/structure.yaml was edited since the run started; the run follows its "
+                f"{PLAN_FILE}, as it began (start a new run to learn the edited structure)")
     if lost:
         log.say(f"warning: {rd.recording.name} lacks {sum(lost.values())} of the {sum(told.values())} rollouts "
                 f"the checkpoints and results account for ({', '.join(f'step {k}: {v}' for k, v in lost.items())}); "

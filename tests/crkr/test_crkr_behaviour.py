@@ -91,14 +91,6 @@ def test_hints_out_of_the_standardization_pool():
         UnitSettings(hintsInStandardizePool="no")
 
 
-def test_settings_added_later_are_left_out_of_camel_at_their_default():
-    """Runs resolved before hintsInStandardizePool existed must still resume: their settings
-    dicts lack the key, and so must today's at the default."""
-    assert "hintsInStandardizePool" not in UnitSettings().camel()
-    st = UnitSettings(hintsInStandardizePool=False)
-    assert st.camel()["hintsInStandardizePool"] is False and UnitSettings(**st.camel()) == st
-
-
 def test_zero_variance_multiplier_gives_a_deterministic_unit():
     st = UnitSettings(varianceMultiplier=0.0, kernelStdDev=0.5)
     a, b = CrKRPlusPlus(st, seed=1), CrKRPlusPlus(st, seed=2)

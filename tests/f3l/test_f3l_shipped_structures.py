@@ -74,14 +74,14 @@ def test_the_hint_rule_refuses_the_cell_search_oracle():
     ("benchmarks/darwin_pilots/quick_defaults.npz", "benchmarks/darwin_pilots/quick_defaults.yaml"),
 ])
 def test_a_committed_policy_s_structure_still_resolves_as_its_run_did(policy_path, structure_path):
-    """A committed policy carries its structure's text and its run's resolved structure. `f3l resume`
-    compares the resolved structure with the run's resolved.json: a change to the compiler or the
-    settings that alters it (a new setting's default written out, say) would keep such runs from
-    resuming."""
+    """A committed policy carries its structure's text and its run's resolved structure, which
+    today's compiler still produces (settings added since, at their defaults, aside): the policy
+    came from this file, and a run of it from before plan.json existed still resumes."""
     from f3l_cli.f3l.policy import Policy
+    from f3l_cli.runs.session import differences
     root = Path(__file__).parents[2]
     policy = Policy.load(root / policy_path)
     text = (root / structure_path).read_text()
     assert policy.source["structure"] == text  # the docs say so: the policy came from this file
     plan = compile_source(load_text(text, structure_path), [])
-    assert json.loads(json.dumps(plan.resolved(), default=str)) == policy.source["resolved"]
+    assert differences(json.loads(json.dumps(plan.resolved(), default=str)), policy.source["resolved"]) == []

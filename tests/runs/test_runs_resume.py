@@ -184,3 +184,59 @@ def test_kill9_with_workers_leaves_no_processes_and_resumes(reference, tmp_path)
     assert not [p for p in workers if os.path.exists(f"/proc/{p}")], "worker processes outlived a kill -9"
     f3l("resume", run_dir, "--workers", 2)
     assert prints(run_dir)[0] == reference
+
+
+def test_a_run_whose_structure_copy_is_deleted_resumes_and_reports_from_its_stored_plan(tmp_path, reference):
+    """plan.json is the run's truth: with structure.yaml gone, resume finishes the run
+    bit-identically, and inspect, export and evaluate read the plan the run ran."""
+    run_dir = tmp_path / "run"
+    code, _ = _interrupt(run_dir, signal.SIGKILL, "step 3", 0.0)
+    assert code != 0 and (run_dir / "plan.json").exists()
+    (run_dir / "structure.yaml").unlink()
+    shown = f3l("inspect", run_dir).stdout
+    assert "plan from plan.json" in shown and "structure.yaml copy deleted" in shown
+    assert "learns omni2 (from 5); fixed frontal@1, lateral@2" in shown
+    f3l("resume", run_dir)
+    assert prints(run_dir)[0] == reference
+    f3l("export", run_dir, "-o", tmp_path / "policy.npz")
+    f3l("evaluate", run_dir, "--grid", "s_frontal=-0.1:0.1:2", "--grid", "s_lateral=0:0:1")
+    from f3l_cli.f3l.policy import Policy
+    assert Policy.load(tmp_path / "policy.npz").source["structure"] is None
+
+
+def test_a_run_from_before_plan_json_is_recompiled_and_an_edited_copy_is_refused(tmp_path):
+    """A run directory without plan.json (an earlier f3l's) is read by compiling its copy of the
+    structure: a setting added since (absent from its resolved.json) is no difference, an edit is."""
+    run_dir = tmp_path / "run"
+    f3l("run", STRUCTURE, "--run-dir", run_dir, "--set", "defaults.samplesToStop=30",
+        "--set", "steps.6.settings.samplesToStop=30")
+    expected = prints(run_dir)[0]
+    (run_dir / "plan.json").unlink()
+    resolved = json.loads((run_dir / "resolved.json").read_text())
+    for step in resolved["steps"].values():
+        step.get("settings", {}).pop("rolloutTimeout", None)  # as an f3l from before rolloutTimeout wrote it
+    (run_dir / "resolved.json").write_text(json.dumps(resolved))
+    fingerprints, info = prints(run_dir)
+    assert fingerprints == expected and info["plan"]["read_from"].startswith("structure.yaml, recompiled")
+    copy = run_dir / "structure.yaml"
+    copy.write_text(copy.read_text().replace("lambda: 150", "lambda: 140"))
+    refused = f3l("inspect", run_dir, check=False)
+    assert refused.returncode != 0 and "no longer compiles to the stored resolved.json" in refused.stderr
+    assert "differs at steps.1.learn.frontal.settings.lambda" in refused.stderr
+
+
+def test_an_edited_structure_copy_is_reported_not_read_and_a_plan_of_another_version_is_refused(tmp_path):
+    run_dir = tmp_path / "run"
+    f3l("run", STRUCTURE, "--run-dir", run_dir, "--set", "defaults.samplesToStop=30",
+        "--set", "steps.6.settings.samplesToStop=30")
+    expected = prints(run_dir)[0]
+    copy = run_dir / "structure.yaml"
+    copy.write_text(copy.read_text().replace("lambda: 150", "lambda: 140"))
+    fingerprints, info = prints(run_dir)
+    assert fingerprints == expected and info["plan"]["structure_copy"].startswith("EDITED since the run started")
+    assert info["plan"]["resolved"]["steps"]["1"]["learn"]["frontal"]["settings"]["lambda"] == 150
+    plan = json.loads((run_dir / "plan.json").read_text())
+    (run_dir / "plan.json").write_text(json.dumps({**plan, "version": 99}))
+    refused = f3l("resume", run_dir, check=False)
+    assert refused.returncode != 0
+    assert f"{run_dir}/plan.json: plan version 99; this f3l reads version 1" in refused.stderr

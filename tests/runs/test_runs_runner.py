@@ -14,6 +14,7 @@ import pytest
 from f3l_cli.errors import Interrupted
 from f3l_cli.execution.executor import finished
 from f3l_cli.f3l.compiler import compile_file
+from f3l_cli.f3l.plan_file import plan_to_data
 from f3l_cli.recording.mcap_io import read_messages
 from f3l_cli.runs.run_log import ROLLOUT, STEP, RunRecorder, recorded
 from f3l_cli.runs.rundir import RunDir
@@ -85,7 +86,7 @@ class CutOff(Immediate):
 def new_run(folder: Path):
     plan = compile_file(STRUCTURE, QUICK)
     rd = RunDir.create(plan.name, run_dir=folder)
-    rd.start(STRUCTURE.read_text(), str(STRUCTURE), plan.resolved(), plan.seed, QUICK, plan.search_path, ["test"], 1)
+    rd.start(STRUCTURE.read_text(), str(STRUCTURE), plan.resolved(), plan_to_data(plan), QUICK, ["test"], 1)
     return plan, rd, RunRecorder.create(rd.recording)
 
 
