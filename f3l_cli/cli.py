@@ -28,7 +28,7 @@ for _name in COMMAND_MODULES:
 def _version(value: bool) -> None:
     if value:
         from f3l_cli import __version__
-        from f3l_cli.runs.rundir import provenance
+        from f3l_cli.runs.provenance import provenance
         git = provenance()["git"]
         where = f" (git {git['commit'][:12]}{', dirty' if git['dirty'] else ''})" if git["commit"] else ""
         typer.echo(f"f3l {__version__}{where}")

@@ -96,7 +96,7 @@ def _completed(rd: RunDir, step_id: str, entry: dict) -> None:
     try:
         summary = rd.step_summary(step_id)
         for name in summary["primitives"]:
-            read_npz(rd.result_dir(step_id) / f"{name}.npz")
+            rd.primitive(step_id, name)  # read and hashed against step.json
     except (RunDirError, StoredFileError) as exc:
         entry.update(status="DAMAGED", problem=f"{exc}; delete {rd.result_dir(step_id)} and "
                                                f"`f3l resume {rd.path}` redoes the step")

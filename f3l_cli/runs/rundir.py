@@ -27,13 +27,8 @@ import fcntl
 import hashlib
 import json
 import os
-import platform
 import secrets
 import shutil
-import socket
-import subprocess
-import sys
-from importlib import metadata
 from pathlib import Path
 from typing import NamedTuple
 
@@ -42,12 +37,12 @@ import numpy as np
 from f3l_cli.errors import InputError, RunDirError, StoredFileError
 from f3l_cli.f3l.curve import CurvePoint, curve_points
 from f3l_cli.f3l.primitive import Primitive
+from f3l_cli.runs.provenance import provenance
 from f3l_cli.storage import check_header, read_npz, replacing, write_npz
 
 RUN_FORMAT = "f3l-run"
 PLAN_FILE = "plan.json"  # the plan as data (f3l.plan_file), the run's truth
 RUN_VERSION = 1
-PACKAGES = ("f3l-cli", "numpy", "scipy", "pydantic", "pyyaml", "mcap", "typer", "pybullet")
 
 
 def utc_now() -> str:
@@ -116,36 +111,6 @@ def check_output(path: Path, flag: str, *, folder: bool = False, parents: bool =
         os.unlink(path)
 
 
-def provenance() -> dict:
-    """Host, Python, package versions and the project's git revision."""
-    versions = {}
-    for name in PACKAGES:
-        try:
-            versions[name] = metadata.version(name)
-        except metadata.PackageNotFoundError:
-            versions[name] = None
-    return {"host": socket.gethostname(), "platform": platform.platform(), "python": sys.version.split()[0],
-            "packages": versions, "git": _checkout_revision(Path(__file__).resolve().parents[2])}
-
-
-def _checkout_revision(root: Path) -> dict:
-    """The commit of the package's own checkout (an editable install); none for an installed
-    package, which may sit inside some other repository's folder."""
-    git = {"commit": None, "dirty": None}
-    if not ((root / ".git").exists() and (root / "pyproject.toml").is_file()):
-        return git
-    try:
-        commit = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True,
-                                text=True, timeout=5)
-        if commit.returncode == 0:
-            status = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
-                                    capture_output=True, text=True, timeout=5)
-            git = {"commit": commit.stdout.strip(), "dirty": bool(status.stdout.strip())}
-    except (OSError, subprocess.SubprocessError):
-        pass
-    return git
-
-
 class Checkpoint(NamedTuple):
     """A step's stored state: the units' arrays and the meta (JSON) its rollout loop restores from."""
 
@@ -165,6 +130,7 @@ class RunDir:
     """An open run directory; holds its lock while open."""
 
     def __init__(self, path: Path):
+        self._run_id: str | None = None
         self.path = Path(path)
         self._lock_file = None
 
@@ -275,6 +241,14 @@ class RunDir:
     def info(self) -> dict:
         return read_json(self.path / "run.json")
 
+    @property
+    def run_id(self) -> str | None:
+        """The run's own id (run.json), which its checkpoints and step results carry so that one
+        copied from another run is refused; None for a run from before ids were kept."""
+        if self._run_id is None:
+            self._run_id = self.info().get("run_id") or ""
+        return self._run_id or None
+
     def update_info(self, **changes) -> dict:
         info = self.info()
         info.update(changes)
@@ -289,7 +263,8 @@ class RunDir:
         write_json(self.path / "resolved.json", resolved)
         write_json(self.path / PLAN_FILE, plan)
         write_json(self.path / "run.json", {
-            "format": RUN_FORMAT, "version": RUN_VERSION, "status": "RUNNING", "name": resolved["name"],
+            "format": RUN_FORMAT, "version": RUN_VERSION, "run_id": secrets.token_hex(8), "status": "RUNNING",
+            "name": resolved["name"],
             "structure": structure_name, "structure_sha256": hashlib.sha256(structure_text.encode()).hexdigest(),
             "seed": plan["seed"], "overrides": overrides, "search_path": plan["search_path"],
             "started": utc_now(), "stopped": None, "sessions": [{"argv": argv, "started": utc_now(),
@@ -322,13 +297,28 @@ class RunDir:
         tmp.mkdir(parents=True)
         for name, prim in primitives.items():
             prim.save(tmp / f"{name}.npz")
-        summary = {**summary, "primitives": {n: p.fingerprint() for n, p in primitives.items()}}
+        summary = {**summary, "run_id": self.run_id, "primitives": {n: p.fingerprint() for n, p in primitives.items()}}
         write_json(tmp / "step.json", summary)
         swap_in(tmp, final)
         _fsync_dir(final.parent)
 
     def step_summary(self, step_id: str) -> dict:
-        return read_json(self.result_dir(step_id) / "step.json")
+        """A completed step's step.json, refused if it is another step's or another run's."""
+        path = self.result_dir(step_id) / "step.json"
+        summary = read_json(path)
+        self._check_owner(path, summary.get("step"), summary.get("run_id"), step_id)
+        if not isinstance(summary.get("primitives"), dict):
+            raise RunDirError(f"{path}: damaged (no primitives); delete {path.parent} and `f3l resume {self.path}` "
+                              f"redoes step {step_id}")
+        return summary
+
+    def _check_owner(self, path: Path, step: object, run_id: object, step_id: str) -> None:
+        """Refuse a stored file that names another step, or another run (where both runs keep ids)."""
+        other_run = run_id is not None and self.run_id is not None and run_id != self.run_id
+        if step != step_id or other_run:
+            whose = f"step {step}" + (f" of another run ({run_id})" if other_run else "")
+            raise RunDirError(f"{path} is {whose}'s, not step {step_id}'s of this run: it was copied here; "
+                              f"delete it and `f3l resume {self.path}` redoes the step from what is its own")
 
     def test_curve(self, step_id: str) -> list[CurvePoint]:
         """A learning step's curve so far: from its result once complete, else from its
@@ -339,25 +329,35 @@ class RunDir:
         return ck.curve if ck else []
 
     def primitive(self, step_id: str, name: str) -> Primitive:
+        """A step's result primitive, checked against the SHA-256 its step.json keeps."""
+        path = self.result_dir(step_id) / f"{name}.npz"
+        redo = (f"delete {self.result_dir(step_id)} and `f3l resume {self.path}` redoes step {step_id} "
+                "(its recorded rollouts are replayed, not re-run)")
         try:
-            return Primitive.load(self.result_dir(step_id) / f"{name}.npz")
+            prim = Primitive.load(path)
         except StoredFileError as exc:
-            raise RunDirError(f"{exc}; delete {self.result_dir(step_id)} and `f3l resume {self.path}` "
-                              f"redoes step {step_id} (its recorded rollouts are replayed, not re-run)") from None
+            raise RunDirError(f"{exc}; {redo}") from None
+        expected = self.step_summary(step_id)["primitives"].get(name)
+        if prim.fingerprint() != expected:
+            raise RunDirError(f"{path} is not the primitive step {step_id} wrote (its SHA-256 differs from the "
+                              f"one step.json keeps): it was replaced or copied here; {redo}")
+        return prim
 
     def save_checkpoint(self, step_id: str, arrays: dict, meta: dict) -> None:
         self.step_dir(step_id).mkdir(parents=True, exist_ok=True)
-        write_npz(self.checkpoint_path(step_id), arrays, meta)
+        write_npz(self.checkpoint_path(step_id), arrays, {**meta, "run_id": self.run_id})
 
     def load_checkpoint(self, step_id: str) -> Checkpoint | None:
         path = self.checkpoint_path(step_id)
         if not path.exists():
             return None
         try:
-            return Checkpoint(*read_npz(path))
+            ck = Checkpoint(*read_npz(path))
         except StoredFileError as exc:
             raise RunDirError(f"{exc}; delete it and `f3l resume {self.path}` starts step {step_id} again, "
                               "replaying the rollouts the recording holds instead of re-running them") from None
+        self._check_owner(path, ck.meta.get("step"), ck.meta.get("run_id"), step_id)
+        return ck
 
     def rollout_counts(self, learn_steps) -> dict[str, int]:
         """Rollouts each learning step has told its units so far, by the run directory: a

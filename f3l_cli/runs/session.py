@@ -115,6 +115,9 @@ def resume(path: Path, *, workers: int | None, argv: list[str], progress: bool |
         info = rd.info()
         plan = load_plan(rd)
         completed = rd.completed_steps()
+        for sid in completed:  # every result read and hashed before anything runs
+            for name in rd.step_summary(sid)["primitives"]:
+                rd.primitive(sid, name)
         if info["status"] == "COMPLETED" and set(completed) >= {s.id for s in plan.steps}:
             log.say(f"{rd.path}: already complete; nothing to resume")
             rd.unlock()

@@ -178,7 +178,7 @@ def test_help_offers_shell_completion_and_flags_take_no_value():
 def test_an_installed_package_inside_another_repository_names_no_revision(tmp_path):
     """`--version` and run.json name the package's own checkout only: a wheel installed into a
     venv that lies inside some other git repository does not report that repository's commit."""
-    from f3l_cli.runs.rundir import _checkout_revision
+    from f3l_cli.runs.provenance import _checkout_revision
     subprocess.run(["git", "init", "-q", str(tmp_path)], check=True)
     subprocess.run(["git", "-C", str(tmp_path), "-c", "user.name=someone", "-c", "user.email=someone@example.org",
                     "commit", "-q", "--allow-empty", "-m", "their project"], check=True)

@@ -151,8 +151,38 @@ def test_an_edited_run_json_is_named_not_the_package(finished, tmp_path, one_err
     info = json.loads((run_dir / "run.json").read_text())
     (run_dir / "run.json").write_text(json.dumps({**info, "seed": 8}))
     one_error_line(f3l("resume", run_dir), "run.json: seed 8", "run.json was edited")
+    # the overrides in run.json are provenance: the run follows its plan.json, as it began
     (run_dir / "run.json").write_text(json.dumps({**info, "overrides": ["defaults.samplesToStop=41"]}))
-    one_error_line(f3l("resume", run_dir), "differs at", "samplesToStop", "run.json was edited")
+    proc = f3l("resume", run_dir)
+    assert proc.returncode == 0, proc.stderr
+    assert inspect(run_dir)["primitives"] == inspect(finished)["primitives"]
+
+
+def test_a_result_copied_from_another_step_or_run_is_refused_before_anything_runs(finished, tmp_path,
+                                                                                  one_error_line):
+    """Each stored unit names its step and run, and step.json keeps each primitive's SHA-256:
+    a copy from elsewhere is named by inspect, and resume, export and evaluate refuse it."""
+    run_dir = tmp_path / "run"
+    shutil.copytree(finished, run_dir)
+    result = run_dir / "steps" / "2" / "result"
+    shutil.copy(finished / "steps" / "1" / "result" / "frontal.npz", result / "lateral.npz")
+    shown = inspect(run_dir)["steps"]["2"]
+    assert shown["status"] == "DAMAGED" and "lateral.npz is not the primitive step 2 wrote" in shown["problem"]
+    for proc in (f3l("resume", run_dir), f3l("export", run_dir, "-o", tmp_path / "p.npz"),
+                 f3l("evaluate", run_dir, "--grid", "s_frontal=0:0.1:2", "--grid", "s_lateral=0:0:1")):
+        one_error_line(proc, "lateral.npz is not the primitive step 2 wrote", "redoes step 2")
+    assert not (tmp_path / "p.npz").exists()
+    # a whole result of the same step, from another run with its own step.json
+    other = tmp_path / "other"
+    assert f3l("run", STRUCTURE, "--run-dir", other, *QUICK, "--seed", "8").returncode == 0
+    shutil.rmtree(result)
+    shutil.copytree(other / "steps" / "2" / "result", result)
+    one_error_line(f3l("resume", run_dir), "step.json is step 2 of another run", "delete it")
+    # a checkpoint of another step
+    run_dir = interrupted_copy(finished, tmp_path / "ck", redo="6")
+    (run_dir / "steps" / "6").mkdir()
+    shutil.copy(finished / "steps" / "3" / "checkpoint.npz", run_dir / "steps" / "6" / "checkpoint.npz")
+    one_error_line(f3l("resume", run_dir), "checkpoint.npz is step 3's, not step 6's of this run")
 
 
 # -- 5. a second Ctrl-C: stopped at once, and INTERRUPTED ------------------------------------------
