@@ -16,6 +16,7 @@ from f3l_cli.f3l.plan import LearnStep
 from f3l_cli.f3l.policy import FORMAT as POLICY_FORMAT
 from f3l_cli.recording.mcap_io import scan_report
 from f3l_cli.runs.console import NAME as CONSOLE_LOG
+from f3l_cli.runs.records import RunInfo
 from f3l_cli.runs.run_log import missing_rollouts, recorded
 from f3l_cli.runs.rundir import RunDir
 from f3l_cli.storage import read_npz
@@ -51,13 +52,13 @@ def describe(path: str | Path) -> dict:
             entry["problem"] = (f"{rd.result_dir(step.id)} has no step.json, so the step is not complete; "
                                 f"`f3l resume {rd.path}` redoes it")
         steps[step.id] = entry
-    status = info["status"]
+    status = info.status
     if status == "RUNNING" and not rd.is_live():
         status = "KILLED"  # marked running, but no process holds the directory: resume it
-    out = {"run_dir": str(rd.path), "name": info["name"], "status": status, "seed": info["seed"],
-           "structure": info.get("structure"), "overrides": info.get("overrides", []),
-           "started": info["started"], "stopped": info["stopped"], "error": info.get("error"),
-           "sessions": len(info.get("sessions", [])), "provenance": info["provenance"], "steps": steps}
+    out = {"run_dir": str(rd.path), "name": info.name, "status": status, "seed": info.seed,
+           "structure": info.structure, "overrides": info.overrides, "started": info.started,
+           "stopped": info.stopped, "error": info.error, "sessions": len(info.sessions),
+           "provenance": info.provenance, "steps": steps}
     if (rd.path / CONSOLE_LOG).exists():
         out["console_log"] = str(rd.path / CONSOLE_LOG)
     out["plan"] = _plan(rd, plan, info)
@@ -66,7 +67,7 @@ def describe(path: str | Path) -> dict:
     return out
 
 
-def _plan(rd: RunDir, plan, info: dict) -> dict:
+def _plan(rd: RunDir, plan, info: RunInfo) -> dict:
     """The plan the run follows, where it was read from, and whether the structure's copy (kept
     for provenance, never read back) is as the run started."""
     from f3l_cli.runs.rundir import PLAN_FILE
@@ -94,21 +95,21 @@ def _stored_file(path: str | Path) -> None:
 
 def _completed(rd: RunDir, step_id: str, entry: dict) -> None:
     try:
-        summary = rd.step_summary(step_id)
-        for name in summary["primitives"]:
+        result = rd.step_result(step_id)
+        for name in result.primitives:
             rd.primitive(step_id, name)  # read and hashed against step.json
     except (RunDirError, StoredFileError) as exc:
         entry.update(status="DAMAGED", problem=f"{exc}; delete {rd.result_dir(step_id)} and "
                                                f"`f3l resume {rd.path}` redoes the step")
         return
     entry["status"] = "COMPLETED"
-    entry["primitives"] = {n: {"sha256": h} for n, h in summary["primitives"].items()}
+    entry["primitives"] = {n: {"sha256": h} for n, h in result.primitives.items()}
     for key in ("rollouts", "failed", "rejected", "samples", "curve"):
-        if key in summary:
-            entry[key] = summary[key]
+        if getattr(result, key) is not None:
+            entry[key] = getattr(result, key)
 
 
-def _recording(rd: RunDir, learn_steps: list[str], info: dict) -> dict:
+def _recording(rd: RunDir, learn_steps: list[str], info: RunInfo) -> dict:
     out = {"path": str(rd.recording)}
     if not rd.recording.exists():
         out["error"] = "missing"
@@ -125,8 +126,8 @@ def _recording(rd: RunDir, learn_steps: list[str], info: dict) -> dict:
         held = {}
     missing = missing_rollouts(held, told)
     out.update(rollouts_told=sum(told.values()), rollouts_missing=sum(missing.values()), missing=missing)
-    if info.get("recording_lost"):
-        out["lost_before_resume"] = info["recording_lost"]
+    if info.recording_lost:
+        out["lost_before_resume"] = info.recording_lost
     return out
 
 

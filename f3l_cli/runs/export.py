@@ -36,7 +36,7 @@ def run_policy(path: str | Path, step: str | None = None) -> tuple[Policy, Plan,
     source = {
         "run_dir": str(rd.path), "step": step, "exported": utc_now(), "structure_name": plan.name,
         "structure": structure_copy(rd),
-        "resolved": plan.resolved(), "overrides": rd.info().get("overrides", []), "seed": plan.seed,
+        "resolved": plan.resolved(), "overrides": rd.info().overrides, "seed": plan.seed,
         "fingerprints": {p.name: p.fingerprint() for p in primitives},
         "run_fingerprints": {n: v["sha256"] for n, v in fingerprints(plan, rd).items()},
         "training_ranges": ranges, "curves": curves(plan, rd),
@@ -66,8 +66,8 @@ def _why_unfinished(rd: RunDir) -> str:
         pid = (rd.path / "lock").read_text().strip() or "?"
         return f"the run is still running (pid {pid}); wait for it to finish, or stop it (kill -INT {pid} keeps a checkpoint)"
     info = rd.info()
-    if info.get("status") == "FAILED":
-        return f"the run FAILED: {info.get('error')}; fix that, then `f3l resume {rd.path}`"
+    if info.status == "FAILED":
+        return f"the run FAILED: {info.error}; fix that, then `f3l resume {rd.path}`"
     return f"`f3l resume {rd.path}` finishes it"
 
 

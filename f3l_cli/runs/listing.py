@@ -41,11 +41,10 @@ def summary(path: Path) -> dict:
     steps = resolved.get("steps", {})
     learn = [sid for sid, s in steps.items() if s.get("kind") == "learn"]
     completed = set(rd.completed_steps())
-    status = info.get("status")
+    status = info.status
     if status == "RUNNING" and not rd.is_live():
         status = "KILLED"
-    row.update(name=info.get("name", path.name), status=status, seed=info.get("seed"),
-               started=info.get("started"), overrides=info.get("overrides", []),
+    row.update(name=info.name, status=status, seed=info.seed, started=info.started, overrides=info.overrides,
                steps_completed=len(completed & set(steps)), steps=len(steps),
                rollouts=sum(rd.rollout_counts(learn).values()), test_cost=_final_test_cost(rd, learn),
                evaluation=_newest_evaluation(path))

@@ -29,6 +29,7 @@ import json
 import os
 import secrets
 import shutil
+from dataclasses import replace
 from pathlib import Path
 from typing import NamedTuple
 
@@ -38,11 +39,10 @@ from f3l_cli.errors import InputError, RunDirError, StoredFileError
 from f3l_cli.f3l.curve import CurvePoint, curve_points
 from f3l_cli.f3l.primitive import Primitive
 from f3l_cli.runs.provenance import provenance
-from f3l_cli.storage import check_header, read_npz, replacing, write_npz
+from f3l_cli.runs.records import RunInfo, StepResult
+from f3l_cli.storage import read_npz, replacing, write_npz
 
-RUN_FORMAT = "f3l-run"
 PLAN_FILE = "plan.json"  # the plan as data (f3l.plan_file), the run's truth
-RUN_VERSION = 1
 
 
 def utc_now() -> str:
@@ -193,11 +193,7 @@ class RunDir:
                               + ("; its run was stopped before it began: start it again with "
                                  f"`f3l run STRUCTURE --run-dir {path}`" if started else ""))
         rd = cls(path)
-        info = rd.info()
-        try:
-            check_header(info, RUN_FORMAT, RUN_VERSION, f"{path}/run.json")
-        except StoredFileError as exc:
-            raise RunDirError(str(exc)) from None
+        rd.info()  # refused here, with its path, if it is not a run.json this f3l reads
         if lock:
             rd.lock()
         return rd
@@ -238,21 +234,20 @@ class RunDir:
             self._lock_file = None
 
     # -- records -----------------------------------------------------------------------------
-    def info(self) -> dict:
-        return read_json(self.path / "run.json")
+    def info(self) -> RunInfo:
+        return RunInfo.read(read_json(self.path / "run.json"), f"{self.path}/run.json")
 
     @property
     def run_id(self) -> str | None:
         """The run's own id (run.json), which its checkpoints and step results carry so that one
         copied from another run is refused; None for a run from before ids were kept."""
         if self._run_id is None:
-            self._run_id = self.info().get("run_id") or ""
+            self._run_id = self.info().run_id or ""
         return self._run_id or None
 
-    def update_info(self, **changes) -> dict:
-        info = self.info()
-        info.update(changes)
-        write_json(self.path / "run.json", info)
+    def update_info(self, **changes) -> RunInfo:
+        info = self.info().changed(**changes)
+        write_json(self.path / "run.json", info.to_json())
         return info
 
     def start(self, structure_text: str, structure_name: str, resolved: dict, plan: dict, overrides: list[str],
@@ -262,31 +257,29 @@ class RunDir:
         (self.path / "structure.yaml").write_text(structure_text, encoding="utf-8")
         write_json(self.path / "resolved.json", resolved)
         write_json(self.path / PLAN_FILE, plan)
-        write_json(self.path / "run.json", {
-            "format": RUN_FORMAT, "version": RUN_VERSION, "run_id": secrets.token_hex(8), "status": "RUNNING",
-            "name": resolved["name"],
-            "structure": structure_name, "structure_sha256": hashlib.sha256(structure_text.encode()).hexdigest(),
-            "seed": plan["seed"], "overrides": overrides, "search_path": plan["search_path"],
-            "started": utc_now(), "stopped": None, "sessions": [{"argv": argv, "started": utc_now(),
-                                                                 "workers": workers, "pid": os.getpid()}],
-            "provenance": provenance(), "error": None})
+        write_json(self.path / "run.json", RunInfo(
+            name=resolved["name"], status="RUNNING", structure=structure_name, seed=plan["seed"], overrides=overrides,
+            search_path=plan["search_path"], started=utc_now(), stopped=None,
+            sessions=[{"argv": argv, "started": utc_now(), "workers": workers, "pid": os.getpid()}],
+            provenance=provenance(), run_id=secrets.token_hex(8),
+            structure_sha256=hashlib.sha256(structure_text.encode()).hexdigest()).to_json())
 
-    def structure_copy(self, info: dict) -> str:
+    def structure_copy(self, info: RunInfo) -> str:
         """Whether structure.yaml (provenance only) is as the run started: unchanged, EDITED,
         deleted, or kept (a run from before its hash was stored)."""
         copy = self.path / "structure.yaml"
         if not copy.exists():
             return "deleted"
-        if info.get("structure_sha256") is None:
+        if info.structure_sha256 is None:
             return "kept"
-        same = hashlib.sha256(copy.read_bytes()).hexdigest() == info["structure_sha256"]
+        same = hashlib.sha256(copy.read_bytes()).hexdigest() == info.structure_sha256
         return "unchanged" if same else "EDITED since the run started (the run follows plan.json)"
 
     def completed_steps(self) -> list[str]:
         steps = self.path / "steps"
         return sorted(p.name for p in steps.iterdir() if (p / "result" / "step.json").exists()) if steps.exists() else []
 
-    def write_result(self, step_id: str, primitives: dict[str, Primitive], summary: dict) -> None:
+    def write_result(self, step_id: str, primitives: dict[str, Primitive], result: StepResult) -> None:
         """Write a step's primitives, then rename the folder into place: completion is atomic.
         A ``result/`` without its ``step.json`` (which is written last, so only a hand can take
         it away) is not a result: it is replaced."""
@@ -297,20 +290,17 @@ class RunDir:
         tmp.mkdir(parents=True)
         for name, prim in primitives.items():
             prim.save(tmp / f"{name}.npz")
-        summary = {**summary, "run_id": self.run_id, "primitives": {n: p.fingerprint() for n, p in primitives.items()}}
-        write_json(tmp / "step.json", summary)
+        result = replace(result, run_id=self.run_id, primitives={n: p.fingerprint() for n, p in primitives.items()})
+        write_json(tmp / "step.json", result.to_json())
         swap_in(tmp, final)
         _fsync_dir(final.parent)
 
-    def step_summary(self, step_id: str) -> dict:
+    def step_result(self, step_id: str) -> StepResult:
         """A completed step's step.json, refused if it is another step's or another run's."""
         path = self.result_dir(step_id) / "step.json"
-        summary = read_json(path)
-        self._check_owner(path, summary.get("step"), summary.get("run_id"), step_id)
-        if not isinstance(summary.get("primitives"), dict):
-            raise RunDirError(f"{path}: damaged (no primitives); delete {path.parent} and `f3l resume {self.path}` "
-                              f"redoes step {step_id}")
-        return summary
+        result = StepResult.read(read_json(path), str(path))
+        self._check_owner(path, result.step, result.run_id, step_id)
+        return result
 
     def _check_owner(self, path: Path, step: object, run_id: object, step_id: str) -> None:
         """Refuse a stored file that names another step, or another run (where both runs keep ids)."""
@@ -324,7 +314,7 @@ class RunDir:
         """A learning step's curve so far: from its result once complete, else from its
         checkpoint (none before the first)."""
         if (self.result_dir(step_id) / "step.json").exists():
-            return curve_points(self.step_summary(step_id).get("curve") or [])
+            return curve_points(self.step_result(step_id).curve or [])
         ck = self.load_checkpoint(step_id)
         return ck.curve if ck else []
 
@@ -337,7 +327,7 @@ class RunDir:
             prim = Primitive.load(path)
         except StoredFileError as exc:
             raise RunDirError(f"{exc}; {redo}") from None
-        expected = self.step_summary(step_id)["primitives"].get(name)
+        expected = self.step_result(step_id).primitives.get(name)
         if prim.fingerprint() != expected:
             raise RunDirError(f"{path} is not the primitive step {step_id} wrote (its SHA-256 differs from the "
                               f"one step.json keeps): it was replaced or copied here; {redo}")
@@ -368,7 +358,7 @@ class RunDir:
         for sid in learn_steps:
             try:
                 if sid in completed:
-                    out[sid] = int(self.step_summary(sid)["rollouts"])
+                    out[sid] = self.step_result(sid).rollouts or 0
                 elif (ck := self.load_checkpoint(sid)) is not None:
                     out[sid] = ck.rollouts
             except (RunDirError, KeyError, TypeError, ValueError):

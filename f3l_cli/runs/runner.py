@@ -26,6 +26,7 @@ from f3l_cli.f3l.operations import branch, merge
 from f3l_cli.f3l.plan import BranchStep, LearnStep, Manipulation, Plan
 from f3l_cli.f3l.step import Batch, RolloutLoop, RolloutRecord, TaskFrame
 from f3l_cli.runs.progress import rollouts_left
+from f3l_cli.runs.records import StepResult
 from f3l_cli.runs.run_log import ROLLOUT, TEST, RunRecorder
 from f3l_cli.runs.rundir import RunDir, utc_now
 from f3l_cli.tasks.rollout import Outcome
@@ -241,10 +242,10 @@ class Runner:
         loop = a.loop
         self._checkpoint(a)  # the final state, before rounds are closed
         primitives = loop.finish()
-        self.rundir.write_result(loop.step.id, primitives, {
-            "step": loop.step.id, "kind": "learn", "completed": utc_now(), "rollouts": loop.rollouts,
-            "failed": loop.failed, "rejected": loop.rejected, "samples": loop.new_samples,
-            "curve": loop.curve, "wall_s_last_session": time.perf_counter() - a.started})
+        self.rundir.write_result(loop.step.id, primitives, StepResult(
+            step=loop.step.id, kind="learn", completed=utc_now(), rollouts=loop.rollouts, failed=loop.failed,
+            rejected=loop.rejected, samples=loop.new_samples, curve=loop.curve,
+            wall_s_last_session=time.perf_counter() - a.started))
         self.recorder.primitives(loop.step.id, primitives, self.rundir.result_dir(loop.step.id))
         self.recorder.event(loop.step.id, "completed", loop.rollouts)
         if self.progress:
@@ -263,8 +264,8 @@ class Runner:
             sig = self.plan.primitives[into]
             result = {into: merge(inputs, into, tuple(self.plan.states[i] for i in sig.states), names(sig),
                                   step.combine)}
-        self.rundir.write_result(step.id, result, {"step": step.id, "kind": step.kind, "completed": utc_now(),
-                                                   "inputs": {n: v for n, v in step.inputs}})
+        self.rundir.write_result(step.id, result, StepResult(step=step.id, kind=step.kind, completed=utc_now(),
+                                                             inputs={n: v for n, v in step.inputs}))
         self.recorder.primitives(step.id, result, self.rundir.result_dir(step.id))
         self.recorder.event(step.id, "completed", 0)
 
@@ -303,7 +304,7 @@ def fingerprints(plan: Plan, rundir: RunDir) -> dict[str, dict]:
     out = {}
     for name, version in plan.result:
         if version in completed:
-            out[name] = {"sha256": rundir.step_summary(version)["primitives"][name], "step": version}
+            out[name] = {"sha256": rundir.step_result(version).primitives[name], "step": version}
     return out
 
 

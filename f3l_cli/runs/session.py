@@ -19,6 +19,7 @@ from f3l_cli.f3l.yaml_source import key_path, load_text
 from f3l_cli.runs.console import NAME as CONSOLE_LOG
 from f3l_cli.runs.console import ConsoleLog
 from f3l_cli.runs.progress import StepProgress
+from f3l_cli.runs.records import RunInfo
 from f3l_cli.runs.run_log import RunRecorder, missing_rollouts, recorded
 from f3l_cli.runs.rundir import PLAN_FILE, RunDir, read_json, utc_now
 from f3l_cli.runs.runner import Runner, StopSignals, fingerprints, keep_for_resume
@@ -70,16 +71,16 @@ def load_plan(rd: RunDir) -> Plan:
             raise RunDirError(str(exc)) from None
     else:
         plan = _recompiled(rd, info)
-    if plan.seed != info["seed"]:
-        raise RunDirError(f"{rd.path}/run.json: seed {info['seed']}, but the run's plan has seed {plan.seed}: "
+    if plan.seed != info.seed:
+        raise RunDirError(f"{rd.path}/run.json: seed {info.seed}, but the run's plan has seed {plan.seed}: "
                           "run.json was edited; put its seed back")
     return plan
 
 
-def _recompiled(rd: RunDir, info: dict) -> Plan:
+def _recompiled(rd: RunDir, info: RunInfo) -> Plan:
     text = (rd.path / "structure.yaml").read_text(encoding="utf-8")
-    plan = compile_source(load_text(text, info["structure"]), info.get("overrides", []), info["seed"],
-                          search_path=tuple(info.get("search_path") or ()))
+    plan = compile_source(load_text(text, info.structure), info.overrides, info.seed,
+                          search_path=tuple(info.search_path))
     stored = read_json(rd.path / "resolved.json")
     differ = differences(json.loads(json.dumps(plan.resolved(), default=str)), json.loads(json.dumps(stored, default=str)))
     if differ:
@@ -116,9 +117,9 @@ def resume(path: Path, *, workers: int | None, argv: list[str], progress: bool |
         plan = load_plan(rd)
         completed = rd.completed_steps()
         for sid in completed:  # every result read and hashed before anything runs
-            for name in rd.step_summary(sid)["primitives"]:
+            for name in rd.step_result(sid).primitives:
                 rd.primitive(sid, name)
-        if info["status"] == "COMPLETED" and set(completed) >= {s.id for s in plan.steps}:
+        if info.status == "COMPLETED" and set(completed) >= {s.id for s in plan.steps}:
             log.say(f"{rd.path}: already complete; nothing to resume")
             rd.unlock()
             log.close()
@@ -128,11 +129,11 @@ def resume(path: Path, *, workers: int | None, argv: list[str], progress: bool |
         told = rd.rollout_counts([s.id for s in plan.learn_steps])
         lost = missing_rollouts(replay[0], told)
         recorder = RunRecorder.reopen(rd.recording, keep_for_resume(rd))
-        sessions = info.get("sessions", []) + [{"argv": argv, "started": utc_now(), "workers": workers,
-                                                "executor": executor, "resumed_from": info["status"]}]
+        sessions = info.sessions + [{"argv": argv, "started": utc_now(), "workers": workers,
+                                     "executor": executor, "resumed_from": info.status}]
         changes = {"status": "RUNNING", "sessions": sessions, "error": None}
         if lost:
-            gone = info.get("recording_lost") or {}
+            gone = info.recording_lost or {}
             changes["recording_lost"] = {sid: max(n, gone.get(sid, 0)) for sid, n in {**gone, **lost}.items()}
         rd.update_info(**changes)
     except BaseException:
@@ -140,7 +141,7 @@ def resume(path: Path, *, workers: int | None, argv: list[str], progress: bool |
         log.close()
         raise
     log.keep(f"$ {shlex.join(argv)}")
-    log.say(f"resuming {rd.path} (was {info['status']}; completed steps: {', '.join(completed) or 'none'})")
+    log.say(f"resuming {rd.path} (was {info.status}; completed steps: {', '.join(completed) or 'none'})")
     if rd.structure_copy(info).startswith("EDITED"):
         log.say(f"note: {rd.path}/structure.yaml was edited since the run started; the run follows its "
                 f"{PLAN_FILE}, as it began (start a new run to learn the edited structure)")

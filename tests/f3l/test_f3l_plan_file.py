@@ -2,6 +2,7 @@
 the bit (hint arrays, settings, ranges), and a file that is not a plan of this version is refused."""
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -53,7 +54,7 @@ def test_the_hinted_structures_hint_arrays_travel_in_the_plan():
 ])
 def test_a_file_that_is_not_this_version_s_plan_is_refused_by_name(change, fragment):
     data = {**plan_to_data(compile_file(ROOT / "learning_structures" / "bivariate.yaml")), **change}
-    with pytest.raises(StructureError, match="^" + fragment.replace("(", r"\(")):
+    with pytest.raises(StructureError, match="^" + re.escape(fragment)):
         plan_from_data(data, "p.json")
 
 
