@@ -8,9 +8,18 @@ class F3lError(Exception):
 
 
 class SettingsError(F3lError, ValueError):
-    """A unit setting is unknown, of the wrong type, or out of range."""
+    """A unit setting is unknown, of the wrong type, or out of range.
+
+    ``problems`` holds each problem as (the setting's key under the thesis' name, or None where
+    the settings as a whole are wrong; what is wrong), so that a caller places each one at the
+    key that set it instead of parsing the message; a message alone is one problem of no key.
+    """
 
     exit_code = 2
+
+    def __init__(self, message: str, problems: tuple[tuple[str | None, str], ...] = ()) -> None:
+        super().__init__(message)
+        self.problems = problems or ((None, message),)
 
 
 class InputError(F3lError, ValueError):

@@ -34,8 +34,8 @@ from f3l_cli.crkr.expansions import (
     expansions_from_arrays,
 )
 from f3l_cli.crkr.features import feature_map
-from f3l_cli.crkr.settings import describe_validation_error
-from f3l_cli.errors import InputError, SettingsError
+from f3l_cli.crkr.settings import settings_error
+from f3l_cli.errors import InputError
 
 STATE_FORMAT = "f3l-linear-gaussian-unit"
 STATE_VERSION = 1
@@ -74,7 +74,7 @@ class PeerSettings(BaseModel):
         try:
             super().__init__(**data)
         except ValidationError as exc:
-            raise SettingsError(describe_validation_error(exc)) from None
+            raise settings_error(exc) from None
 
     @model_validator(mode="after")
     def _check_box(self) -> "PeerSettings":

@@ -10,7 +10,7 @@ import math
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
-from pydantic_core import PydanticCustomError
+from pydantic_core import ErrorDetails, PydanticCustomError
 
 from f3l_cli.errors import SettingsError
 
@@ -21,16 +21,45 @@ MAX_ROLLOUTS_PER_RUN = 10_000
 MIN_KERNEL_STD_DEV = math.sqrt(2.0 * 2.0 ** -1022)
 
 
-def describe_validation_error(exc: ValidationError, prefix: str = "") -> str:
-    """One line per problem, each naming the setting's key path."""
-    lines = []
+#: what a key that is no setting is told; a caller that knows more (the compiler) says more
+UNKNOWN_SETTING = "unknown setting (check the spelling against the thesis' names)"
+#: what a value of the wrong type should have been, by pydantic's error type
+_WANTED = {"bool_type": "true or false", "int_type": "an integer", "float_type": "a number"}
+
+
+def settings_error(exc: ValidationError, *, say_types: bool = False) -> SettingsError:
+    """pydantic's errors as one SettingsError, a problem per error at its setting's key. Its
+    message says them all as users have always read it ("key: message; ..."; pydantic's "Value
+    error, " before a model-wide problem); the problems go without that prefix. With
+    ``say_types``, a wrong type says what was given."""
+    problems, lines = [], []
     for err in exc.errors():
-        path = ".".join(str(p) for p in (*([prefix] if prefix else []), *err["loc"]))
-        msg = err["msg"]
-        if err["type"] == "extra_forbidden":
-            msg = "unknown setting (check the spelling against the thesis' names)"
-        lines.append(f"{path}: {msg}" if path else msg)
-    return "; ".join(lines)
+        key = ".".join(str(p) for p in err["loc"]) or None
+        message = _in_words(err, say_types)
+        problems.append((key, message))
+        shown = err["msg"] if err["type"] == "value_error" else message
+        lines.append(f"{key}: {shown}" if key else shown)
+    return SettingsError("; ".join(lines), tuple(problems))
+
+
+def _in_words(err: ErrorDetails, say_types: bool) -> str:
+    """One of pydantic's errors in the settings' words."""
+    if err["type"] == "extra_forbidden":
+        return UNKNOWN_SETTING
+    if err["type"] == "value_error":
+        return str(err["ctx"]["error"])
+    wanted = _WANTED.get(err["type"]) if say_types else None
+    if wanted:
+        return f"must be {wanted}" + (boolean_note(err["input"]) or f", got {err['input']!r}")
+    return err["msg"]
+
+
+def boolean_note(value: Any) -> str:
+    """What to say when a number was expected and YAML gave a boolean (``no``, ``off``, ``yes``)."""
+    if isinstance(value, bool):
+        return (f", got {str(value).lower()}: YAML reads yes/no/on/off/true/false as booleans; "
+                "write a number")
+    return ""
 
 
 class UnitSettings(BaseModel):
@@ -96,15 +125,33 @@ class UnitSettings(BaseModel):
     number_samples_before: int = Field(0, alias="numberSamplesBefore", ge=0,
                                        description="Samples learned in earlier sessions, counted by the aging term.")
     min_state_values: tuple[float, ...] | None = Field(
-        None, alias="minStateValues", description="Lower corner of the active-learning box (d values).")
+        None, alias="minStateValues", strict=False,
+        description="Lower corner of the active-learning box (d values).")
     max_state_values: tuple[float, ...] | None = Field(
-        None, alias="maxStateValues", description="Upper corner of the active-learning box (d values).")
+        None, alias="maxStateValues", strict=False,
+        description="Upper corner of the active-learning box (d values).")
 
     def __init__(self, **data: Any) -> None:
         try:
             super().__init__(**data)
         except ValidationError as exc:
-            raise SettingsError(describe_validation_error(exc)) from None
+            raise settings_error(exc, say_types=True) from None
+
+    @classmethod
+    def typed(cls, **data: Any) -> UnitSettings:
+        """Settings whose values must already have their types, as a structure file's do (YAML
+        typed them): a string or a boolean is no number there, nor 3.0 an integer. The keyword
+        constructor coerces those, for Python callers."""
+        _TypedUnitSettings(**data)  # only checks: an instance of it would not equal the same settings read back
+        return cls(**data)
+
+    @field_validator("*", mode="before")
+    @classmethod
+    def _infinity_from_text(cls, value: Any) -> Any:
+        """camel() stores infinity as "inf", and YAML reads a plain inf as that string."""
+        if isinstance(value, str) and value.strip().lower() in {"inf", "+inf", "infinity"}:
+            return math.inf
+        return value
 
     @field_validator("rollouts_per_run")
     @classmethod
@@ -153,3 +200,8 @@ class UnitSettings(BaseModel):
         out = self.model_dump(by_alias=True)
         return {k: ("inf" if isinstance(v, float) and math.isinf(v) else v) for k, v in out.items()}
 
+
+class _TypedUnitSettings(UnitSettings):
+    """UnitSettings refusing what the keyword constructor coerces (UnitSettings.typed)."""
+
+    model_config = ConfigDict(strict=True)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from f3l_cli.crkr.learners import DEFAULT_LEARNER, LEARNERS, PEERS, SETTINGS
 from f3l_cli.crkr.linear_gaussian import PeerSettings
+from f3l_cli.crkr.settings import UNKNOWN_SETTING
 from f3l_cli.errors import SettingsError
 from f3l_cli.f3l.schema import LEARNER_KEY
 
@@ -50,15 +51,14 @@ def unit_learner(levels: list[tuple[tuple, dict]], ranges: list[tuple[float, flo
         try:
             settings = SETTINGS[peer](**values, **box)
         except SettingsError as exc:
-            for part in str(exc).split("; "):
-                key, sep, message = part.partition(": ")
-                if sep and key in places:
-                    if "unknown setting" in message:
+            for key, message in exc.problems:
+                if key in places:
+                    if message == UNKNOWN_SETTING:
                         known = [f.alias or n for n, f in SETTINGS[peer].model_fields.items() if (f.alias or n) not in box]
                         message = f"unknown {peer} setting; they are: {', '.join(known)}"
                     problems.append((places[key], message))
                 else:
-                    problems.append((block_path, part.removeprefix("Value error, ")))
+                    problems.append((block_path, f"{key}: {message}" if key else message))
             continue
         if peer == learner:
             chosen = settings

@@ -1,11 +1,13 @@
 """CrKR++ behaviour: standardization, rejection, hints, determinism, state, bad input."""
 
 import math
+import pickle
 
 import numpy as np
 import pytest
 
 from f3l_cli.crkr import CrKR, CrKRPlusPlus, UnitSettings
+from f3l_cli.crkr.settings import UNKNOWN_SETTING
 from f3l_cli.crkr.standardization import standardized_cost
 from f3l_cli.errors import InputError, SettingsError, StoredFileError
 
@@ -157,6 +159,36 @@ def test_settings_take_thesis_names_and_refuse_unknown_ones():
         UnitSettings(**{"lambda": -1})
     with pytest.raises(SettingsError, match="rolloutsPerRun"):
         UnitSettings(rolloutsPerRun=0)
+
+
+def test_a_settings_error_names_each_bad_key_in_its_problems():
+    """The compiler places each problem by its key; it must not have to parse the message."""
+    with pytest.raises(SettingsError) as bad_keys:
+        UnitSettings(**{"lambda": -1}, kernelStd=0.3, rolloutsPerRun=0, hintsInStandardizePool="no")
+    problems = dict(bad_keys.value.problems)
+    assert set(problems) == {"lambda", "kernelStd", "rolloutsPerRun", "hintsInStandardizePool"}
+    assert problems["kernelStd"] == UNKNOWN_SETTING
+    assert problems["hintsInStandardizePool"] == "must be true or false, got 'no'"
+    with pytest.raises(SettingsError) as whole:  # a problem of the settings as a whole: no key
+        UnitSettings(standardizePoolSize=3)
+    assert whole.value.problems == ((None, "standardizePoolSize (3) must be 0 or at least "
+                                           "numberTryoutsConsideredWhenStandardizing (9)"),)
+    assert str(whole.value).startswith("Value error, standardizePoolSize (3)")  # the message as it was
+    assert pickle.loads(pickle.dumps(whole.value)).problems == whole.value.problems  # across processes
+
+
+def test_typed_settings_refuse_what_the_keyword_constructor_coerces():
+    """A structure file's values are typed by YAML: an int is a number, a string or a boolean is not."""
+    given = {"lambda": 150, "maximumCost": "inf", "rolloutsPerRun": 20, "minStateValues": [0],
+             "maxStateValues": [1]}
+    assert UnitSettings.typed(**given) == UnitSettings(**given)
+    assert type(UnitSettings.typed(**given)) is UnitSettings
+    with pytest.raises(SettingsError) as wrong:
+        UnitSettings.typed(**{"lambda": "150", "agingFactor": False, "rolloutsPerRun": 20.0})
+    assert dict(wrong.value.problems) == {
+        "lambda": "must be a number, got '150'",
+        "agingFactor": "must be a number, got false: YAML reads yes/no/on/off/true/false as booleans; write a number",
+        "rolloutsPerRun": "must be an integer, got 20.0"}
 
 
 def test_a_round_that_cannot_be_held_in_memory_and_a_kernel_whose_square_underflows_are_refused():

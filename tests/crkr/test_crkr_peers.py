@@ -200,6 +200,9 @@ def test_bad_input_and_settings_are_refused():
         CRepsSettings(epsilon=0)
     with pytest.raises(SettingsError, match="windowSize"):
         CRepsSettings(windowSize="10")
+    with pytest.raises(SettingsError) as bad_keys:
+        CRepsSettings(epsilom=0.5, windowSize=1, features="cubic")
+    assert {key for key, _ in bad_keys.value.problems} == {"epsilom", "windowSize", "features"}
     with pytest.raises(SettingsError, match="rbf features need the state box"):
         CCmaEsSettings(features="rbf")
     with pytest.raises(InputError, match="ccmaes unit, not creps"):

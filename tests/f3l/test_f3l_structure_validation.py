@@ -80,6 +80,13 @@ def test_wrong_types_and_negative_settings():
     refused(GOOD.replace('learn: [lateral]}', 'learn: lateral}'), "steps.2.learn", "valid list")
     refused(GOOD.replace("lambda: 150", "lambda: 150, numberStateVariables: 2"), "defaults.numberStateVariables",
             "set by the framework")
+    # YAML typed the values: a string or a boolean is no number, 30.0 no integer, a plain inf is infinity
+    msg = refused(GOOD.replace("lambda: 150", "lambda: '150', rolloutsPerRun: 30.0, maximumCost: inf, "
+                                              "minimumVariance: off, kernelStdDev: -1"),
+                  "defaults.lambda: must be a number, got '150'", "defaults.rolloutsPerRun: must be an integer, got 30.0",
+                  "defaults.minimumVariance: must be a number, got false: YAML reads yes/no/on/off/true/false",
+                  "defaults.kernelStdDev: Input should be greater than 0")  # reported with the types, not after
+    assert "maximumCost" not in msg
 
 
 def test_hints_in_standardize_pool_is_a_boolean_and_reaches_the_unit():

@@ -8,6 +8,7 @@ import reprlib
 from collections.abc import Mapping
 from typing import Any
 
+from f3l_cli.crkr.settings import boolean_note
 from f3l_cli.errors import StructureError
 from f3l_cli.f3l import schema
 from f3l_cli.f3l.yaml_source import Source, key_path
@@ -61,14 +62,6 @@ def _mapping_message(err: Mapping[str, Any]) -> str:
     keys = (f"with {', '.join(required)}" + (f" (optional: {', '.join(optional)})" if optional else "")
             if required else f"of {', '.join(optional)} (each optional)")
     return f"must be a mapping {keys}, got {given}"
-
-
-def boolean_note(value: Any) -> str:
-    """What to say when a number was expected and YAML gave a boolean (``no``, ``off``, ``yes``)."""
-    if isinstance(value, bool):
-        return (f", got {str(value).lower()}: YAML reads yes/no/on/off/true/false as booleans; "
-                "write a number")
-    return ""
 
 
 def loc_path(loc: tuple) -> tuple:

@@ -6,15 +6,15 @@ that problems stay in the file's order."""
 
 from __future__ import annotations
 
-import math
-from typing import Any, Literal
+from typing import Literal
 
 from pydantic import ValidationError
 
 from f3l_cli.crkr import UnitSettings
 from f3l_cli.crkr.linear_gaussian import PeerSettings
+from f3l_cli.crkr.settings import UNKNOWN_SETTING
 from f3l_cli.errors import SettingsError
-from f3l_cli.f3l.compiler.problems import Problems, boolean_note, pydantic_message
+from f3l_cli.f3l.compiler.problems import Problems, pydantic_message
 from f3l_cli.f3l.grid import MAX_GRID_CELLS
 from f3l_cli.f3l.learner_settings import unit_learner
 from f3l_cli.f3l.plan import Signature
@@ -73,33 +73,21 @@ class StepSettingsPass:
                 self.p.add(self.place(k, sid, name), "set by the framework (from the primitive's "
                            "mapping and the step's ranges); remove it")
                 continue
-            if isinstance(v, str) and v.strip().lower() in {"inf", "+inf", "infinity"}:
-                v = math.inf
             values[k] = v
         values["numberStateVariables"] = len(sig.states)
         values["numberMetaParameters"] = len(sig.parameters)
-        ok = True
-        for key, value in values.items():
-            problem = _type_problem(key, value)
-            if problem:
-                self.p.add(self.place(key, sid, name), problem)
-                ok = False
-        if not ok:
-            return None
         try:
-            return UnitSettings(**values)
+            return UnitSettings.typed(**values)
         except SettingsError as exc:
-            # the engine names each setting: "key: message; key: message"
-            for part in str(exc).split("; "):
-                key, sep, msg = part.partition(": ")
-                if sep and key in values:
-                    if "unknown setting" in msg:
+            for key, msg in exc.problems:
+                if key is not None and key in values:
+                    if msg == UNKNOWN_SETTING:
                         msg = ("unknown setting; unit settings use the thesis' names (lambda, "
                                "varianceMultiplier, kernelStdDev, ...) and step keys are "
                                f"{', '.join(sorted(STEP_SETTING_KEYS))}")
                     self.p.add(self.place(key, sid, name), msg)
                 else:
-                    self.p.add(("steps", sid, "settings"), part.removeprefix("Value error, "))
+                    self.p.add(("steps", sid, "settings"), f"{key}: {msg}" if key else msg)
             return None
 
     def learner(self, sid: str, name: str, sig: Signature,
@@ -125,21 +113,3 @@ class StepSettingsPass:
                        f"states make a test grid of {points ** free} points, more than an evaluation's grid "
                        f"may have ({MAX_GRID_CELLS}): give testStates at most {most}")
 
-
-_ALIASES = {f.alias or n: f for n, f in UnitSettings.model_fields.items()}
-
-
-def _type_problem(key: str, value: Any) -> str | None:
-    """The engine's settings coerce strings to numbers; a structure file must not."""
-    field = _ALIASES.get(key)
-    if field is None:
-        return None
-    ann = field.annotation
-    if ann is bool:
-        return None if isinstance(value, bool) else f"must be true or false, got {value!r}"
-    if isinstance(value, bool) or isinstance(value, str):
-        wanted = "an integer" if ann is int else "a number" if ann is float else None
-        return (f"must be {wanted}" + (boolean_note(value) or f", got {value!r}")) if wanted else None
-    if ann is int and not isinstance(value, int):
-        return f"must be an integer, got {value!r}"
-    return None
