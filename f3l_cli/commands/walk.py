@@ -285,8 +285,7 @@ def walk(
             "s_frontal": s_frontal, "s_lateral": s_lateral, "fade_s": fade, "hold_s": hold,
             "duration_s": config.duration, "params": json.dumps(config.params), "heading_goal": goal_text,
             "policy": str(policy) if policy else "", "adapt": str(adapt_fn is not None),
-            "engine": engine, "physics_hz": physics_hz, "solver_iterations": solver_iterations},
-            s_frontal=s_frontal, s_lateral=s_lateral, fade_s=fade)
+            "engine": engine, "physics_hz": physics_hz, "solver_iterations": solver_iterations}, config=config)
         on_step = recorder.record
     if gui:
         on_step = _real_time(on_step, episode.CONTROL_DT)

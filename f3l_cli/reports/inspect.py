@@ -15,6 +15,7 @@ from f3l_cli.errors import F3lError, RecordingError, RunDirError, StoredFileErro
 from f3l_cli.f3l.plan import LearnStep
 from f3l_cli.f3l.policy import FORMAT as POLICY_FORMAT
 from f3l_cli.recording.mcap_io import scan_report
+from f3l_cli.reports.inspect_recording import describe_recording, render_recording
 from f3l_cli.runs.console import NAME as CONSOLE_LOG
 from f3l_cli.runs.run_log import missing_rollouts, recorded
 from f3l_cli.runs.rundir import RunDir
@@ -25,7 +26,6 @@ def describe(path: str | Path) -> dict:
     if Path(path).is_file() and zipfile.is_zipfile(path):
         _stored_file(path)
     if Path(path).is_file():
-        from f3l_cli.sim.telemetry import describe_recording
         return describe_recording(path)
     rd = RunDir.open(path, lock=False)
     info = rd.info()
@@ -132,7 +132,6 @@ def _recording(rd: RunDir, learn_steps: list[str], info: dict) -> dict:
 
 def render(info: dict) -> str:
     if "recording_of" in info:
-        from f3l_cli.sim.telemetry import render_recording
         return render_recording(info)
     lines = [f"run {info['name']} [{info['status']}] seed {info['seed']}  {info['run_dir']}",
              f"  started {info['started']}, stopped {info['stopped']}, {info['sessions']} session(s)",
