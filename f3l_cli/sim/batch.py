@@ -1,6 +1,7 @@
-"""Batched episodes (issue 25): n MuJoCo episodes stepped in lockstep in one process, the walker,
-the fall rule and the records computed as arrays over the robots, so that the Python of a
-control step is paid once per batch instead of once per robot.
+"""Batched episodes (issue 25): n MuJoCo episodes stepped in lockstep in one process, the walker
+and the records computed as arrays over the robots, so that the Python of a control step is
+paid once per batch instead of once per robot; each robot's task (`WalkTask`, the episode's)
+judges its fall and scores its walk.
 
 Each robot runs its own `EpisodeConfig` (slopes, parameters, feedbacks, servo, noise and its
 seed, fade, hold, duration, heading goal, adapting policy); one that falls or finishes drops out
@@ -21,9 +22,9 @@ from f3l_cli.sim.batch_walker import WalkerBatch
 from f3l_cli.sim.cost import CONTROL_DT
 from f3l_cli.sim.episode import EpisodeResult, constant_heading, recorded_result
 from f3l_cli.sim.episode_config import EpisodeConfig
-from f3l_cli.sim.fall import has_fallen
 from f3l_cli.sim.mujoco_batch import MujocoBatch
 from f3l_cli.sim.readings import SimulationError
+from f3l_cli.sim.walk_task import WalkTask
 
 
 def _physics(config: EpisodeConfig) -> tuple[float, int, bool]:
@@ -70,6 +71,7 @@ class EpisodeBatch:
         self.walker = WalkerBatch(self.configs, self.joint_names, self.physics.joint_limits)
         self.physics.place(self.walker.posture)
         self._heading_goals = [c.heading_goal or constant_heading(0.0) for c in self.configs]
+        self._tasks = [WalkTask(c) for c in self.configs]
         self._n_steps = [int(round(c.duration / CONTROL_DT)) for c in self.configs]
         self._rows = np.arange(n)  # the robots still walking, in the walker's order
         self.step_index = 0
@@ -97,7 +99,8 @@ class EpisodeBatch:
         self._heights[rows, step] = sensed.torso_pos[:, 2]
         self._headings[rows, step], self._goals[rows, step] = sensed.heading, goals
         self._a_turn[rows, step], self._angles[rows, step] = self.walker.a_turn, sensed.joint_angles
-        fell = [has_fallen(h, tilt) for h, tilt in zip(sensed.torso_pos[:, 2].tolist(), sensed.tilt.tolist())]
+        fell = [self._tasks[r].fallen(h, tilt)
+                for r, h, tilt in zip(ids, sensed.torso_pos[:, 2].tolist(), sensed.tilt.tolist())]
         walking = np.array([not f and step < self._n_steps[r] for r, f in zip(ids, fell)], bool)
         for r, f, going in zip(ids, fell, walking):
             if not going:
@@ -130,7 +133,7 @@ class EpisodeBatch:
         """Robot r's episode is over after sensing at `last_step`: its result."""
         k = last_step + 1
         self._results[r] = recorded_result(
-            self.configs[r], times=np.arange(k) * CONTROL_DT, track=self._track[r, :k].copy(),
+            self._tasks[r], times=np.arange(k) * CONTROL_DT, track=self._track[r, :k].copy(),
             heights=self._heights[r, :k].copy(), headings=self._headings[r, :k].copy(),
             goals=self._goals[r, :k].copy(), a_turn=self._a_turn[r, :k].copy(), joint_names=self.joint_names,
             joint_angles=self._angles[r, :k].copy(), fall_step=fall_step,

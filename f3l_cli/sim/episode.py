@@ -1,7 +1,8 @@
 """One walking episode (section 5.3.2): gait on flat ground, a linear fade of the slopes and
 parameters to their targets over fade_s, a hold for hold_s, stopped early by a fall. Its
 settings and their checks are `EpisodeConfig`'s (episode_config); the walker turns readings into
-servo commands and the simulation facade runs the engine, so this is the loop between them.
+servo commands, the simulation facade runs the engine and the task (`WalkTask`) judges the fall
+and scores the walk, so this is the loop between them.
 
 Control runs every 8 ms (the cost's time step); physics runs `physics_hz` (500 Hz by default:
 240 Hz made the open-loop gait U-turn in the feasibility trial).
@@ -19,9 +20,9 @@ import numpy as np
 from f3l_cli.sim import cost as cost_mod
 from f3l_cli.sim import simulation
 from f3l_cli.sim.episode_config import EpisodeConfig, HeadingGoal, Noise
-from f3l_cli.sim.fall import has_fallen
 from f3l_cli.sim.feedback import PadForces
 from f3l_cli.sim.simulation import Simulation
+from f3l_cli.sim.walk_task import WalkTask
 from f3l_cli.sim.walker import ADAPT_STEPS, START_S, UPPER_BODY_POSTURE, Walker, faced_slopes
 
 __all__ = ["ADAPT_STEPS", "CONTROL_DT", "START_S", "UPPER_BODY_POSTURE", "Episode", "EpisodeConfig",
@@ -135,6 +136,7 @@ class Episode:
                        rigid_upper=config.rigid_upper, gui=config.gui)
         self.joint_names = self.sim.joint_names
         self.walker = Walker(config, self.joint_names, self.sim.joint_limits)
+        self.task = WalkTask(config)
         self.sim.place(self.walker.posture)
         self.n_steps = int(round(config.duration / CONTROL_DT))
         self.step_index = 0
@@ -191,7 +193,7 @@ class Episode:
             self.on_step(StepSample(t, sim.joint_names, sensed.joint_angles, pos, sensed.torso_orn, sensed.pads,
                                     sensed.imu.heading, goal, self.walker.a_turn, sim.link_transforms(),
                                     np.array([sim.link_position("l_foot"), sim.link_position("r_foot")])))
-        if has_fallen(pos[2], sensed.tilt):
+        if self.task.fallen(pos[2], sensed.tilt):
             self.fall_step, self.done = step, True
             return False
         if step == self.n_steps:
@@ -213,31 +215,24 @@ class Episode:
         while self.step():
             pass
         return recorded_result(
-            self.config, times=np.array(self._times), track=np.array(self._track), heights=np.array(self._heights),
+            self.task, times=np.array(self._times), track=np.array(self._track), heights=np.array(self._heights),
             headings=np.array(self._headings), goals=np.array(self._goals), a_turn=np.array(self._a_turn),
             joint_names=self.joint_names, joint_angles=np.array(self._angles), fall_step=self.fall_step,
             wall_seconds=time.perf_counter() - self._wall0, profile=dict(self.profile))
 
 
-def recorded_result(config: EpisodeConfig, *, times: np.ndarray, track: np.ndarray, heights: np.ndarray,
+def recorded_result(task: WalkTask, *, times: np.ndarray, track: np.ndarray, heights: np.ndarray,
                     headings: np.ndarray, goals: np.ndarray, a_turn: np.ndarray, joint_names: tuple[str, ...],
                     joint_angles: np.ndarray, fall_step: int | None, wall_seconds: float,
                     profile: dict[str, float]) -> EpisodeResult:
     """An episode's result from what it sensed at each control step up to its end (one row a
-    step): the rewards, fall and cost are computed here alone, wherever the episode ran (one at
-    a time or in a batch, `batch`)."""
-    n_cycles = int(config.duration / cost_mod.T_CYCLE)
-    cycle_goals = goals[:: cost_mod.CYCLE_STEPS][:n_cycles]
-    cycle_goals = np.pad(cycle_goals, (0, n_cycles - len(cycle_goals)), mode="edge")
-    directions = np.stack([np.cos(cycle_goals), np.sin(cycle_goals)], axis=1)
-    rewards = cost_mod.cycle_rewards(track, directions, fall_step, n_cycles)
-    steps = np.diff(track, axis=0)
-    intended = np.stack([np.cos(goals[:-1]), np.sin(goals[:-1])], axis=1)
+    step), scored by its task: one record wherever the episode ran (one at a time or in a
+    batch, `batch`)."""
+    score = task.score(track, goals, fall_step)
     return EpisodeResult(
         times=times, track=track, heights=heights, headings=np.unwrap(headings), goals=goals, a_turn=a_turn,
-        joint_names=joint_names, joint_angles=joint_angles, rewards=rewards, fell=fall_step is not None,
-        fall_time=None if fall_step is None else fall_step * CONTROL_DT, cost=cost_mod.episode_cost(rewards),
-        distance_forward=float(np.sum(steps * intended)) if len(steps) else 0.0,
+        joint_names=joint_names, joint_angles=joint_angles, rewards=score.rewards, fell=score.fell,
+        fall_time=score.fall_time, cost=score.cost, distance_forward=score.distance_forward,
         sim_seconds=float(times[-1]), wall_seconds=wall_seconds, profile=profile)
 
 

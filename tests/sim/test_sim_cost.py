@@ -1,4 +1,5 @@
-"""The cost of section 5.3.3 on hand-made ground tracks, and the fall criterion."""
+"""The cost of section 5.3.3 on hand-made ground tracks, the fall criterion, and the walk's task
+that applies them to an episode."""
 
 import math
 
@@ -6,7 +7,8 @@ import numpy as np
 import pytest
 
 from f3l_cli.sim import cost
-from f3l_cli.sim.fall import MAX_TORSO_TILT, MIN_TORSO_HEIGHT, has_fallen
+from f3l_cli.sim.episode_config import EpisodeConfig
+from f3l_cli.sim.walk_task import MAX_TORSO_TILT, MIN_TORSO_HEIGHT, WalkTask
 
 X = np.array([1.0, 0.0])
 
@@ -80,9 +82,26 @@ def test_malformed_inputs_are_refused(track, directions):
 
 
 def test_fall_criterion_thresholds():
-    assert not has_fallen(0.30, 0.2)
-    assert has_fallen(MIN_TORSO_HEIGHT - 0.01, 0.0)
-    assert has_fallen(0.30, MAX_TORSO_TILT + 0.01)
+    assert not WalkTask.fallen(0.30, 0.2)
+    assert WalkTask.fallen(MIN_TORSO_HEIGHT - 0.01, 0.0)
+    assert WalkTask.fallen(0.30, MAX_TORSO_TILT + 0.01)
+
+
+def test_the_task_scores_a_walk_along_its_goal_heading_up_to_its_fall():
+    task = WalkTask(EpisodeConfig(duration_s=5 * cost.T_CYCLE))
+    track = line([cost.V_MAX, 0], 5)
+    walked = task.score(track, np.zeros(len(track)), None)
+    np.testing.assert_allclose(walked.rewards, 1.0)
+    assert (walked.fell, walked.fall_time, walked.cost) == (False, None, cost.episode_cost(walked.rewards))
+    assert walked.distance_forward == pytest.approx(cost.V_MAX * 5 * cost.T_CYCLE)
+    backwards = task.score(track, np.full(len(track), math.pi), None)  # the goal behind it
+    assert backwards.rewards.tolist() == [0.0] * 5
+    assert backwards.distance_forward == pytest.approx(-walked.distance_forward)
+    fall = 2 * cost.CYCLE_STEPS + 10
+    fallen = task.score(track[: fall + 1], np.zeros(fall + 1), fall)
+    np.testing.assert_allclose(fallen.rewards, [1.0, 1.0, 0.0, 0.0, 0.0])
+    assert (fallen.fell, fallen.fall_time) == (True, fall * cost.CONTROL_DT)
+    assert fallen.distance_forward == pytest.approx(cost.V_MAX * fall * cost.CONTROL_DT)
 
 
 def test_the_normalized_cost_of_a_clean_walk_does_not_depend_on_the_episode_length():
