@@ -21,21 +21,9 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
+from f3l_cli.bench.grid_table import markdown  # noqa: E402
 from f3l_cli.sim.simulation import ENGINES  # noqa: E402
 from f3l_cli.tasks.darwin_slopes import DarwinSlopes  # noqa: E402
-
-
-def markdown(cells: list[dict], fronts, laterals) -> str:
-    by = {(round(c["s_frontal"], 6), round(c["s_lateral"], 6)): c for c in cells}
-    head = "| s_frontal \\ s_lateral | " + " | ".join(f"{s:+.2f}" for s in laterals) + " |"
-    lines = [head, "|" + "---|" * (len(laterals) + 1)]
-    for f in fronts:
-        row = []
-        for s in laterals:
-            c = by.get((round(f, 6), round(s, 6)))
-            row.append("" if c is None else f"{c['cost']:.3g}" + (" F" if c["fell"] else ""))
-        lines.append(f"| {f:+.2f} | " + " | ".join(row) + " |")
-    return "\n".join(lines)
 
 
 def compare(first: Path, second: Path) -> int:

@@ -20,8 +20,8 @@ from pathlib import Path
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
-from darwin_baseline_grid import markdown  # noqa: E402
 
+from f3l_cli.bench.grid_table import markdown  # noqa: E402
 from f3l_cli.runs.export import open_policy  # noqa: E402
 from f3l_cli.sim.simulation import ENGINES  # noqa: E402
 from f3l_cli.tasks.darwin_slopes import DarwinSlopes  # noqa: E402

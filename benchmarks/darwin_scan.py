@@ -35,16 +35,14 @@ import itertools
 import json
 import multiprocessing
 import os
-import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
 
-from benchmarks.darwin_perturb import base_parameters, parse_episode, parse_primitives, parse_values, walk  # noqa: E402
+from f3l_cli.bench.walks import base_parameters, parse_episode, parse_primitives, parse_values, walk  # noqa: E402
 from f3l_cli.sim.defaults import DEFAULTS  # noqa: E402
 
 

@@ -26,7 +26,6 @@ from pathlib import Path
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
 
 from f3l_cli.recording.mcap_io import read_messages  # noqa: E402
 from f3l_cli.runs.runner import fingerprints  # noqa: E402

@@ -13,31 +13,16 @@ import json
 import time
 from pathlib import Path
 
-import numpy as np
-
 from f3l_cli.bench import chapter3, contextual
-from f3l_cli.bench.protocol import make_unit
+from f3l_cli.bench.protocol import learn_once, start_run
 
 BUDGET = {"triangular": 12000, "bivariate": 12000, "landscape": 12000, "sphere": 10000, "rosenbrock": 42500}
 
 
 def cpu_ms_per_iteration(problem, learner: str, rollouts: int) -> float:
-    state_seed, unit_seed, task_seed = np.random.SeedSequence([0, 0]).spawn(3)
-    rng = np.random.default_rng(state_seed)
-    task = problem.task if problem.instance is None else problem.instance(task_seed)
-    unit = make_unit(problem, learner, 300 if learner == "crkr++" else None, rollouts, unit_seed, False)
+    task, unit, rng = start_run(problem, learner, rollouts, 300 if learner == "crkr++" else None, repeat=0, seed=0)
     lo, hi = problem.box()
-    spent, clock = 0.0, time.process_time
-    for _ in range(rollouts):
-        t0 = clock()
-        s = rng.uniform(lo, hi)
-        residual = unit.sample(s)
-        params = unit.accumulated_mean(s)[0] + residual
-        t1 = clock()
-        cost = float(task.costs(s[None], params[None])[0])
-        t2 = clock()
-        unit.train(s, residual, cost)
-        spent += (t1 - t0) + (clock() - t2)
+    spent = sum(learn_once(unit, task, rng, lo, hi, time.process_time) for _ in range(rollouts))
     return 1e3 * spent / rollouts
 
 

@@ -17,51 +17,24 @@ Python around the steps.
 from __future__ import annotations
 
 import argparse
-import copy
-import json
 import os
-import platform
-import time
-from pathlib import Path
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import mujoco  # noqa: E402
-
+from f3l_cli.bench.mujoco_replay import RecordingMujoco, replay  # noqa: E402
+from f3l_cli.bench.speed import clock, one_core, write_report  # noqa: E402
 from f3l_cli.sim import episode, mujoco_sim  # noqa: E402
 from f3l_cli.sim.batch import EpisodeBatch  # noqa: E402
-from f3l_cli.sim.cost import physics_substeps  # noqa: E402
 
 TURN = 25  # control steps per turn
 
 
-class RecordingMujoco(mujoco_sim.MujocoSimulation):
-    """MuJoCo keeping the velocity commands it is given, for the physics-only replay."""
-
-    def place(self, posture) -> None:
-        super().place(posture)
-        self.start, self.commands = copy.copy(self.data), []
-
-    def step(self, velocities, max_torque) -> None:
-        self.commands.append(list(velocities))
-        super().step(velocities, max_torque)
-
-
 def ceiling(config: episode.EpisodeConfig) -> float:
-    """Simulated seconds per CPU second of `mj_step` alone, replaying the episode's commands (on flat
-    ground, as the benchmark walks: the gravity it set stays)."""
+    """Simulated seconds per CPU second of `mj_step` alone, replaying the episode's commands (the
+    benchmark walks on flat ground, as the replay does)."""
     sim = RecordingMujoco()
     episode.walk(config, sim=sim)
-    m, d, substeps = sim.model, sim.start, physics_substeps(config.physics_hz)
-    c0 = time.process_time()
-    for command in sim.commands:
-        d.ctrl[:] = command
-        mujoco.mj_step(m, d, nstep=substeps)
-    return len(sim.commands) * episode.CONTROL_DT / (time.process_time() - c0)
-
-
-def clock() -> tuple[float, float]:
-    return time.perf_counter(), time.process_time()
+    return len(sim.commands) * episode.CONTROL_DT / replay(config, sim.commands)[0]
 
 
 def race(config: episode.EpisodeConfig, n: int) -> dict[str, dict]:
@@ -111,8 +84,7 @@ def main() -> int:
     ap.add_argument("--sizes", type=int, nargs="+", default=[1, 4, 16, 32])
     ap.add_argument("--rates", type=float, nargs="+", default=[500.0, 250.0])
     args = ap.parse_args()
-    if hasattr(os, "sched_setaffinity"):
-        os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})  # one core
+    one_core()
     mujoco_sim.model(True)  # the one-time compilation, outside every timing
     rows, ceilings = [], {}
     for hz in args.rates:
@@ -138,13 +110,8 @@ def main() -> int:
                      f"| {b['per_robot_cpu_speed'] / top:.0%} "
                      f"| {fb['physics']:.0%} | {fb['sensing']:.0%} | {fb['controller']:.0%} | {fb['other']:.0%} "
                      f"| {fs['physics']:.0%} | {fs['sensing']:.0%} | {fs['controller']:.0%} | {fs['other']:.0%} |")
-    table = "\n".join(lines)
-    Path("runs").mkdir(exist_ok=True)
-    Path("runs/sim_batch_speed.json").write_text(json.dumps(
-        {"machine": platform.processor() or platform.machine(), "python": platform.python_version(),
-         "seconds": args.seconds, "turn_steps": TURN, "mj_step_alone": ceilings, "rows": rows}, indent=1))
-    Path("runs/sim_batch_speed.md").write_text(table + "\n")
-    print(table)
+    write_report("sim_batch_speed", {"seconds": args.seconds, "turn_steps": TURN, "mj_step_alone": ceilings,
+                                     "rows": rows}, "\n".join(lines))
     return 0
 
 

@@ -16,18 +16,19 @@ fastest of `--repeats` per measure (the machine is shared: the minimum is the le
 from __future__ import annotations
 
 import argparse
-import json
 import os
-import platform
 import time
-from pathlib import Path
+from functools import partial
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
+from f3l_cli.bench.mujoco_replay import RecordingMujoco, replay  # noqa: E402
+from f3l_cli.bench.speed import one_core, write_report  # noqa: E402
 from f3l_cli.sim import episode, mujoco_sim  # noqa: E402
+from f3l_cli.sim.cost import physics_substeps  # noqa: E402
 
 #: label, physics Hz, solver iterations, line-search iterations, contacts on the foot pads only
 SETTINGS = [
@@ -39,53 +40,12 @@ SETTINGS = [
 ]
 
 
-class SetUp(mujoco_sim.MujocoSimulation):
-    """The MuJoCo simulation with the setting's line search and contact set applied at each reset,
-    and every servo command recorded."""
-
-    def __init__(self, ls_iterations: int | None, feet_only: bool):
-        super().__init__()
-        self.ls_iterations, self.feet_only, self.commands = ls_iterations, feet_only, []
-
-    def reset(self, **kw) -> None:
-        super().reset(**kw)
-        m = self.model
-        if self.ls_iterations is not None:
-            m.opt.ls_iterations = self.ls_iterations
-        if self.feet_only:
-            pads = {g for g in range(m.ngeom) if m.geom_bodyid[g] in self._pad_bodies}
-            for g in range(m.ngeom):
-                if m.geom_contype[g] and g not in pads:
-                    m.geom_contype[g] = 0
-
-    def step(self, velocities, max_torque) -> None:
-        self.commands.append(list(velocities))
-        super().step(velocities, max_torque)
-
-
 def whole_episode(config: episode.EpisodeConfig, ls: int | None, feet: bool):
-    sim = SetUp(ls, feet)
+    sim = RecordingMujoco(ls, feet)
     c0 = time.process_time()
     ep = episode.Episode(config, sim=sim)
     result = ep.result()
     return time.process_time() - c0, result, sim
-
-
-def replay(config: episode.EpisodeConfig, ls: int | None, feet: bool, commands, *, sensing: bool):
-    """CPU seconds to step the recorded commands open-loop (with the episode's sensing if asked),
-    and the torso's final position."""
-    sim = SetUp(ls, feet)
-    sim.reset(physics_hz=config.physics_hz, solver_iterations=config.solver_iterations,
-              rigid_upper=config.rigid_upper)
-    sim.place(episode.Walker(config, sim.joint_names, sim.joint_limits).posture)
-    m, d, n = sim.model, sim.data, sim._substeps
-    c0 = time.process_time()
-    for command in commands:
-        if sensing:
-            sim.sense()
-        d.ctrl[:] = command
-        mujoco.mj_step(m, d, nstep=n)
-    return time.process_time() - c0, d.qpos[0:3].copy()
 
 
 def main() -> int:
@@ -93,8 +53,7 @@ def main() -> int:
     ap.add_argument("--seconds", type=float, default=100.0)
     ap.add_argument("--repeats", type=int, default=3)
     args = ap.parse_args()
-    if hasattr(os, "sched_setaffinity"):
-        os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})  # one core
+    one_core()
     mujoco_sim.model(True)  # the one-time compilation, outside every timing
     rows = []
     for label, hz, iterations, ls, feet in SETTINGS:
@@ -103,18 +62,17 @@ def main() -> int:
         runs = [whole_episode(config, ls, feet) for _ in range(args.repeats)]
         whole, result, sim = min(runs, key=lambda r: r[0])
         commands = sim.commands
-        physics = min(replay(config, ls, feet, commands, sensing=False)[0] for _ in range(args.repeats))
-        sensed, end = replay(config, ls, feet, commands, sensing=True)
-        sensed = min([sensed] + [replay(config, ls, feet, commands, sensing=True)[0]
-                                 for _ in range(args.repeats - 1)])
+        again = partial(replay, config, commands, ls_iterations=ls, feet_only=feet)
+        physics = min(again()[0] for _ in range(args.repeats))
+        sensed, end = again(sensing=True)
+        sensed = min([sensed] + [again(sensing=True)[0] for _ in range(args.repeats - 1)])
         same = bool(np.array_equal(end[:2], result.track[-1]))
         sim_s = len(commands) * episode.CONTROL_DT
         rows.append({"setting": label, "physics_hz": hz, "solver_iterations": iterations, "ls_iterations": ls,
                      "feet_only": feet, "sim_seconds": sim_s, "fell": result.fell, "fall_time": result.fall_time,
                      "distance_forward": result.distance_forward, "replay_reproduces_the_walk": same,
                      "whole_cpu_s": whole, "physics_sensing_cpu_s": sensed, "physics_cpu_s": physics,
-                     "physics_steps_per_s": len(commands) * sim._substeps / physics})
-        r = rows[-1]
+                     "physics_steps_per_s": len(commands) * physics_substeps(hz) / physics})
         print(f"{label}: whole {sim_s / whole:.1f}x, physics+sensing {sim_s / sensed:.1f}x, "
               f"physics {sim_s / physics:.1f}x per CPU s", flush=True)
     lines = ["| setting | whole episode, sim s / CPU s | physics + sensing | physics alone | physics steps / s "
@@ -127,13 +85,8 @@ def main() -> int:
                      f"| {r['physics_cpu_s'] / r['whole_cpu_s']:.0%} | {walk} |")
     if not all(r["replay_reproduces_the_walk"] for r in rows):
         lines.append("\nnote: a replay did not end where its episode did (see the JSON)")
-    table = "\n".join(lines)
-    Path("runs").mkdir(exist_ok=True)
-    Path("runs/sim_ceiling.json").write_text(json.dumps(
-        {"machine": platform.processor() or platform.machine(), "python": platform.python_version(),
-         "mujoco": mujoco.__version__, "repeats": args.repeats, "rows": rows}, indent=1))
-    Path("runs/sim_ceiling.md").write_text(table + "\n")
-    print(table)
+    write_report("sim_ceiling", {"mujoco": mujoco.__version__, "repeats": args.repeats, "rows": rows},
+                 "\n".join(lines))
     return 0
 
 

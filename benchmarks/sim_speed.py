@@ -16,14 +16,11 @@ model compilation is timed apart.
 from __future__ import annotations
 
 import argparse
-import json
 import os
-import platform
-import time
-from pathlib import Path
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
+from f3l_cli.bench.speed import clock, one_core, write_report  # noqa: E402
 from f3l_cli.sim import episode  # noqa: E402
 from f3l_cli.sim.simulation import ENGINES  # noqa: E402
 
@@ -35,10 +32,6 @@ CONFIGS = [  # label, rigid upper body, physics Hz, solver iterations
     ("welded, 250 Hz, 50 iterations", True, 250.0, 50),
 ]
 TURN = 25  # control steps per turn when engines alternate
-
-
-def clock() -> tuple[float, float]:
-    return time.perf_counter(), time.process_time()
 
 
 def race(configs: dict[str, episode.EpisodeConfig]) -> dict[str, dict]:
@@ -86,8 +79,7 @@ def main() -> int:
     ap.add_argument("--quick", action="store_true")
     args = ap.parse_args()
     engines = list(ENGINES) if args.engine == "both" else [args.engine]
-    if hasattr(os, "sched_setaffinity"):
-        os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})  # one core
+    one_core()
     compile_s = {engine: compile_seconds(engine) for engine in engines}
     rows = []
     for label, rigid, hz, iterations in CONFIGS[:1] if args.quick else CONFIGS:
@@ -121,14 +113,8 @@ def main() -> int:
             lines.append(f"| {a['config']} | {b['speed_factor'] / a['speed_factor']:.2f}x | "
                          f"{b['cpu_speed_factor'] / a['cpu_speed_factor']:.2f}x |")
     lines += ["", "one-time load per process (s): " + ", ".join(f"{e} {s:.3f}" for e, s in compile_s.items())]
-    table = "\n".join(lines)
-    Path("runs").mkdir(exist_ok=True)
-    Path("runs/sim_speed.json").write_text(json.dumps(
-        {"machine": platform.processor() or platform.machine(), "python": platform.python_version(),
-         "seconds": args.seconds, "turn_steps": TURN if len(engines) == 2 else None,
-         "load_seconds": compile_s, "rows": rows}, indent=1))
-    Path("runs/sim_speed.md").write_text(table + "\n")
-    print(table)
+    write_report("sim_speed", {"seconds": args.seconds, "turn_steps": TURN if len(engines) == 2 else None,
+                               "load_seconds": compile_s, "rows": rows}, "\n".join(lines))
     return 0
 
 

@@ -23,7 +23,6 @@ from pathlib import Path
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
 
 from f3l_cli.f3l.yaml_source import load_file  # noqa: E402
 from f3l_cli.reports.evaluate import evaluate  # noqa: E402

@@ -33,8 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
-from f3l_cli.f3l.policy import Policy  # noqa: E402
+from f3l_cli.f3l.policy import Policy
 
 
 def grid_axis(text: str) -> list[float]:

@@ -59,7 +59,6 @@ def main() -> None:
         mean = K @ np.linalg.solve(K + args.lam * c * np.eye(len(S)), Y)
         print(f"| {sd:g} | {c:g} | " + errors(mean - Y, scale))
     if args.policy is not None:
-        sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
         from f3l_cli.f3l.policy import Policy
         policy = Policy.load(args.policy)
         learned = next((p for p in policy.primitives if p.name == args.primitive), None)

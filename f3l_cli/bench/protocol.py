@@ -14,6 +14,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -88,27 +89,40 @@ def policy_cost(problem: Problem, task, unit) -> tuple[float, float | None]:
     return cost, mae
 
 
+def start_run(problem: Problem, learner: str, rollouts: int, split: int | None, repeat: int, seed: int,
+              naive: bool = False, overrides: dict | None = None) -> tuple[Any, Any, np.random.Generator]:
+    """A run's task, learner and state stream, each from its child of ``SeedSequence([seed, repeat])``:
+    the same states for every learner within a repeat."""
+    state_seed, unit_seed, task_seed = np.random.SeedSequence([seed, repeat]).spawn(3)
+    task = problem.task if problem.instance is None else problem.instance(task_seed)
+    unit = make_unit(problem, learner, split, rollouts, unit_seed, naive, overrides)
+    return task, unit, np.random.default_rng(state_seed)
+
+
+def learn_once(unit, task, states_rng: np.random.Generator, lo: np.ndarray, hi: np.ndarray,
+               clock: Callable[[], float] = time.perf_counter) -> float:
+    """One rollout: a state drawn in [lo, hi], the learner's query and draw, the cost, the training;
+    the seconds of the learner's part by ``clock`` (the cost excluded: it is the problem's)."""
+    t0 = clock()
+    s = states_rng.uniform(lo, hi)
+    residual = unit.sample(s)
+    params = unit.accumulated_mean(s)[0] + residual
+    t1 = clock()
+    cost = float(task.costs(s[None], params[None])[0])
+    t2 = clock()
+    unit.train(s, residual, cost)
+    return (t1 - t0) + (clock() - t2)
+
+
 def run_once(problem: Problem, learner: str, rollouts: int, split: int | None, repeat: int, seed: int,
              naive: bool = False, on_rollout: Callable[[], None] | None = None, overrides: dict | None = None) -> dict:
     """One learning run; returns its record (curve, final costs, ms per iteration, final policy)."""
-    state_seed, unit_seed, task_seed = np.random.SeedSequence([seed, repeat]).spawn(3)
-    states_rng = np.random.default_rng(state_seed)
-    task = problem.task if problem.instance is None else problem.instance(task_seed)
-    unit = make_unit(problem, learner, split, rollouts, unit_seed, naive, overrides)
+    task, unit, states_rng = start_run(problem, learner, rollouts, split, repeat, seed, naive, overrides)
     lo, hi = problem.box()
     curve = [[0, policy_cost(problem, task, unit)[0]]]
     timings, window = [], 0.0
-    clock = time.perf_counter
     for i in range(1, rollouts + 1):
-        t0 = clock()
-        s = states_rng.uniform(lo, hi)
-        residual = unit.sample(s)
-        params = unit.accumulated_mean(s)[0] + residual
-        t1 = clock()
-        cost = float(task.costs(s[None], params[None])[0])
-        t2 = clock()
-        unit.train(s, residual, cost)
-        window += (t1 - t0) + (clock() - t2)
+        window += learn_once(unit, task, states_rng, lo, hi)
         if i % TIMING_WINDOW == 0:
             timings.append([i, 1e3 * window / TIMING_WINDOW])
             window = 0.0

@@ -23,8 +23,9 @@ LAYERS = {
     "recording": 2, "crkr": 2,    # a generic MCAP layer; the algorithm
     "sim": 3,                     # the robot simulation (its telemetry is an MCAP recording)
     "tasks": 4,                   # the task protocol, one rollout, the tasks
-    "f3l": 5, "execution": 5, "bench": 5,
+    "f3l": 5, "execution": 5,
     "runs": 6,                    # run directories, the runner, the run's recording
+    "bench": 6,                   # the benchmarks' code: a policy's walks need the framework's Policy
     "reports": 7,
     "commands": 8,
     "cli": 9, "__main__": 10,

@@ -16,7 +16,7 @@ def listed() -> set[str]:
 
 
 def scripts() -> set[str]:
-    found = {p for pattern in ("*.py", "*.sh") for p in BENCHMARKS.rglob(pattern) if p.name != "__init__.py"}
+    found = {p for pattern in ("*.py", "*.sh") for p in BENCHMARKS.rglob(pattern)}
     found |= set((BENCHMARKS / "darwin_pilots").glob("*.yaml"))
     return {p.relative_to(BENCHMARKS).as_posix() for p in found}
 
