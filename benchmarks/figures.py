@@ -57,7 +57,7 @@ def _tables(path: Path, panels: list[tuple[str, np.ndarray, np.ndarray]], suptit
     norm = LogNorm(vmin=finite.min(), vmax=min(finite.max(), 10.0))
     fig, axs = plt.subplots(1, len(panels), figsize=(7.2 * len(panels), 6.2), squeeze=False)
     for ax, (title, v, fell) in zip(axs[0], panels):
-        im = cost_table(ax, v, fell, GRID, GRID, title=title, row_label="s_frontal (rad; < 0 uphill)",
+        im = cost_table(ax, v, np.where(fell, "F", ""), GRID, GRID, title=title, row_label="s_frontal (rad; < 0 uphill)",
                         col_label="s_lateral (rad; < 0 ground higher on the right)", norm=norm)
     fig.colorbar(im, ax=list(axs[0]), label="cost, section 5.3.3 (log scale); F = fell", shrink=0.85)
     fig.suptitle(suptitle)
@@ -164,18 +164,19 @@ def fig_5_16(args) -> None:
     a panel; a step that continues another starts where it ended)."""
     from f3l_cli.runs.export import open_policy
     policy = open_policy(args.run)  # a completed run directory, or the policy `f3l export` made of it
-    after = {sid: s.get("after", []) for sid, s in policy.source["resolved"]["steps"].items()}
-    curve_figure(OUT / "fig5_16.png", policy.source["curves"], policy.source["test_ranges"], after=after,
+    curve_figure(OUT / "fig5_16.png", policy.curves, policy.test_ranges, after=policy.steps_after,
                  states=policy.states)
-    (OUT / "fig5_16.json").write_text(json.dumps({"run": str(args.run), "curves": policy.source["curves"]}))
+    (OUT / "fig5_16.json").write_text(json.dumps({"run": str(args.run), "curves": policy.curves}))
 
 
 def fig_5_17(args) -> None:
-    from f3l_cli.reports.evaluate import summarize
+    from f3l_cli.reports.aggregate import summarize
+    from f3l_cli.reports.grid_report import Cell
+    from f3l_cli.tasks.darwin_slopes import DarwinSlopes
     by = _report_cells(args.report)
     report = json.loads(Path(args.report).read_text())
     structure = report.get("structure")
-    summary = summarize(report["cells"])
+    summary = summarize(tuple(Cell.from_json(c) for c in report["cells"]), DarwinSlopes.reporting).to_json()
     (OUT / "fig5_17.json").write_text(json.dumps({"report": str(args.report), "summary": summary}, indent=1))
     print(json.dumps(summary, indent=1))
     panels = []

@@ -25,7 +25,7 @@ def check_task(task: str = typer.Argument(..., help="A built-in task name or 'pa
     the same cost for the same rng seed (or the same call), time per rollout. The task is called
     in a child process: one that hangs or ends its process fails the check, with why."""
     from f3l_cli.f3l.schema import MAX_ROLLOUT_TIMEOUT
-    from f3l_cli.reports.evaluate import parse_options
+    from f3l_cli.reports.evaluation import parse_options
     from f3l_cli.tasks.checker import run_checks
 
     if not 0 < timeout <= MAX_ROLLOUT_TIMEOUT:  # NaN too

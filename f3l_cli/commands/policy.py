@@ -40,13 +40,13 @@ def show(policy_path: Path = typer.Argument(..., help="A policy file (.npz) from
     policy = open_policy(policy_path)
     src = policy.source
     if state is None:
-        info = {"structure": src.get("structure_name"), "run_dir": src.get("run_dir"), "step": src.get("step"),
-                "exported": src.get("exported"), "seed": src.get("seed"), "overrides": src.get("overrides"),
+        info = {"structure": policy.structure_name, "run_dir": src.get("run_dir"), "step": src.get("step"),
+                "exported": src.get("exported"), "seed": policy.seed, "overrides": list(policy.overrides),
                 "task": {"performer": policy.performer, "options": policy.task_options},
                 "states": dict(zip(policy.states, [list(r) for r in policy.space])),
                 "parameters": list(policy.parameters),
                 "primitives": {p.name: {"states": list(p.states), "parameters": list(p.parameters),
-                                        "sha256": src.get("fingerprints", {}).get(p.name)}
+                                        "sha256": policy.fingerprints.get(p.name)}
                                for p in policy.primitives}}
         if as_json:
             typer.echo(json.dumps(info, indent=2))

@@ -3,8 +3,12 @@ defaults and the structure it came from, in one file that needs no run directory
 
 The file is an ``.npz`` of plain arrays with a JSON header (never pickle): each primitive's
 arrays under ``primitiveI/``, and the header holding their metadata, the state and parameter
-names, the defaults the offsets are added to, the task (performer and options) and where the
-policy came from (run directory, step, structure text, resolved structure, fingerprints).
+names, the defaults the offsets are added to, the task (performer and options) and, under
+``source``, where the policy came from (run directory, step, structure text, resolved
+structure, fingerprints, the ranges it learned and was tested on, its evaluation block). What
+the readers of a policy use of ``source`` is a typed field, read from and written to the keys
+`f3l export` has always written (a file older than a key gets the field's default); the rest
+stays in ``source``, as stored.
 """
 
 from __future__ import annotations
@@ -62,7 +66,22 @@ class Policy:
     task_space: tuple[tuple[float, float], ...]
     task_parameters: tuple[str, ...]
     task_defaults: tuple[float, ...]
-    source: dict = field(default_factory=dict)  # run_dir, step, structure, resolved, fingerprints
+    source: dict = field(default_factory=dict)  # the rest: run_dir, step, exported, structure, resolved, ...
+    structure_name: str | None = None
+    seed: int | None = None  # the run's root seed: the evaluation's noise, the held-out set's forbidden seed
+    overrides: tuple[str, ...] = ()  # the run's --set options
+    fingerprints: dict[str, str] = field(default_factory=dict)  # primitive -> sha256
+    training_ranges: dict[str, tuple[float, float]] = field(default_factory=dict)  # per state, over the steps
+    test_ranges: dict[str, tuple[tuple[float, float], ...]] = field(default_factory=dict)  # per learning step
+    curves: dict[str, tuple[tuple[int, float | None], ...]] = field(default_factory=dict)  # (rollouts, test cost)
+    evaluation_options: dict = field(default_factory=dict)  # the structure's evaluation block
+    evaluation_grid: tuple[str, ...] = ()  # its axes in their stored form, VAR=LO:HI:N
+    search_path: tuple[str, ...] = ()  # where the task's and combiners' modules were found
+
+    @property
+    def steps_after(self) -> dict[str, tuple[str, ...]]:
+        """The steps each step comes after (the resolved structure's DAG): how curves line up."""
+        return {sid: tuple(s.get("after", [])) for sid, s in self.source.get("resolved", {}).get("steps", {}).items()}
 
     @property
     def defaults(self) -> np.ndarray:
@@ -117,7 +136,14 @@ class Policy:
             "performer": self.performer, "task_options": self.task_options,
             "task_states": list(self.task_states), "task_space": [list(r) for r in self.task_space],
             "task_parameters": list(self.task_parameters), "task_defaults": list(self.task_defaults),
-            "primitives": metas, "source": self.source})
+            "primitives": metas, "source": {
+                **self.source, "structure_name": self.structure_name, "seed": self.seed,
+                "overrides": list(self.overrides), "fingerprints": self.fingerprints,
+                "training_ranges": {k: list(r) for k, r in self.training_ranges.items()},
+                "test_ranges": {k: [list(r) for r in rs] for k, rs in self.test_ranges.items()},
+                "curves": {k: [list(p) for p in c] for k, c in self.curves.items()},
+                "evaluation": {"options": self.evaluation_options, "grid": list(self.evaluation_grid)},
+                "search_path": list(self.search_path)}})
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> "Policy":
@@ -134,7 +160,7 @@ class Policy:
             policy = cls(primitives, meta["combine"], tuple(meta["states"]), tuple(meta["parameters"]),
                          ranges(meta["space"]), meta["performer"], dict(meta["task_options"]),
                          tuple(meta["task_states"]), ranges(meta["task_space"]), tuple(meta["task_parameters"]),
-                         tuple(float(v) for v in meta["task_defaults"]), dict(meta.get("source", {})))
+                         tuple(float(v) for v in meta["task_defaults"]), **_provenance(meta.get("source", {})))
         except StoredFileError as exc:
             raise StoredFileError(f"{path}: {exc}") from None
         except (KeyError, TypeError, ValueError, AttributeError) as exc:
@@ -157,3 +183,24 @@ class Policy:
                 return (f"primitive {p.name} maps {', '.join(p.states)} to {', '.join(p.parameters)}, "
                         f"outside the policy's states {', '.join(self.states)} and parameters")
         return None
+
+
+def _provenance(stored: Mapping) -> dict:
+    """The ``source`` of a policy file as the typed fields (each under its stored key) and the rest."""
+    rest = dict(stored)
+    evaluation = rest.pop("evaluation", {})
+    seed = rest.pop("seed", None)
+
+    def span(r) -> tuple[float, float]:
+        lo, hi = r
+        return float(lo), float(hi)
+    return {"structure_name": rest.pop("structure_name", None), "seed": None if seed is None else int(seed),
+            "overrides": tuple(str(o) for o in rest.pop("overrides", ())),
+            "fingerprints": {str(k): str(v) for k, v in rest.pop("fingerprints", {}).items()},
+            "training_ranges": {str(k): span(r) for k, r in rest.pop("training_ranges", {}).items()},
+            "test_ranges": {str(k): tuple(span(r) for r in rs) for k, rs in rest.pop("test_ranges", {}).items()},
+            "curves": {str(k): tuple((int(n), None if c is None else float(c)) for n, c in points)
+                       for k, points in rest.pop("curves", {}).items()},
+            "evaluation_options": dict(evaluation.get("options", {})),
+            "evaluation_grid": tuple(str(a) for a in evaluation.get("grid", ())),
+            "search_path": tuple(str(p) for p in rest.pop("search_path", ())), "source": rest}

@@ -13,6 +13,8 @@ import math
 import numpy as np
 
 from f3l_cli.errors import StructureError
+from f3l_cli.reports.grid_report import Cell, Comparison, EventRate, HeldOut
+from f3l_cli.tasks.reporting import Reporting
 
 DEFAULT_SEED = 2027  # the developers' held-out seed; any seed but the training one will do
 MAX_STATES = 10_000
@@ -45,36 +47,34 @@ def wilson(k: int, n: int) -> tuple[float, float]:
     return (max(0.0, centre - half), min(1.0, centre + half))
 
 
-def statistics(cells: list[dict], repeats: int, tolerance: float) -> dict:
-    """Median costs and fall rates (per episode, with their 95 % intervals) of policy and defaults,
-    over the states both evaluated; the means, worse and better counts are `summarize`'s."""
-    both = [c for c in cells if c["cost"] is not None and c["default_cost"] is not None]
-    out: dict = {"states": len(cells), "repeats": repeats, "episodes": len(cells) * repeats}
+def statistics(cells: tuple[Cell, ...], repeats: int, reporting: Reporting, cost: Comparison) -> HeldOut:
+    """Median costs and the rates of the task's events (per episode, with their 95 % intervals)
+    of policy and defaults, over the states both evaluated; the shares of states worse and
+    better are the summary's counts (``cost``) over them."""
+    both = [c for c in cells if c.compared]
     if not both:
-        return out
-    for prefix in ("", "default_"):
-        out[f"{prefix}median_cost"] = float(np.median([c[prefix + "cost"] for c in both]))
-        if prefix + "fell" in both[0]:
-            falls = sum(int(c.get(prefix + "fell") or 0) for c in both)
-            episodes = len(both) * repeats
-            out[f"{prefix}fall_rate"] = falls / episodes
-            out[f"{prefix}fall_rate_95"] = list(wilson(falls, episodes))
-            out[f"{prefix}states_with_a_fall"] = sum(bool(c.get(prefix + "fell")) for c in both)
-    if "fall_rate" in out:
-        out["fall_ratio"] = out["fall_rate"] / out["default_fall_rate"] if out["default_fall_rate"] else None
-    out["share_worse"] = sum(c["cost"] > c["default_cost"] + tolerance for c in both) / len(both)
-    out["share_better"] = sum(c["cost"] < c["default_cost"] - tolerance for c in both) / len(both)
-    return out
+        return HeldOut(len(cells), repeats, len(cells) * repeats)
+    episodes = len(both) * repeats
+    rates = []
+    for event in (e for e in reporting.events if e.field in both[0].values):
+        counts = [sum(int(c.values.get(prefix + event.field) or 0) for c in both) for prefix in ("", "default_")]
+        states = [sum(bool(c.values.get(prefix + event.field)) for c in both) for prefix in ("", "default_")]
+        rates.append(EventRate(event, counts[0] / episodes, wilson(counts[0], episodes), states[0],
+                               counts[1] / episodes, wilson(counts[1], episodes), states[1]))
+    return HeldOut(len(cells), repeats, len(cells) * repeats,
+                   float(np.median([c.cost for c in both])), float(np.median([c.default_cost for c in both])),
+                   tuple(rates), cost.worse / len(both), cost.better / len(both))
 
 
-def line(report: dict) -> str:
-    """The held-out set in one line, for the terminal."""
-    s = report["held_out"]
-    text = (f"held-out: {s['states']} random states (seed {report['random']['seed']}) x {s['repeats']} repeats; "
-            f"median cost {s.get('median_cost', float('nan')):.4g} vs {s.get('default_median_cost', float('nan')):.4g}")
-    if "fall_rate" in s:
-        lo, hi = s["fall_rate_95"]
-        dlo, dhi = s["default_fall_rate_95"]
-        text += (f"; fall rate {100 * s['fall_rate']:.1f} % [{100 * lo:.1f}, {100 * hi:.1f}] vs "
-                 f"{100 * s['default_fall_rate']:.1f} % [{100 * dlo:.1f}, {100 * dhi:.1f}] (95 %)")
-    return text + f"; {100 * s.get('share_worse', 0):.1f} % of states worse"
+def line(s: HeldOut, seed: int | None) -> str:
+    """The held-out set drawn with ``seed`` in one line, for the terminal."""
+    nan = float("nan")
+    text = (f"held-out: {s.states} random states (seed {seed}) x {s.repeats} repeats; "
+            f"median cost {nan if s.median_cost is None else s.median_cost:.4g} vs "
+            f"{nan if s.default_median_cost is None else s.default_median_cost:.4g}")
+    for r in s.rates:
+        lo, hi = r.interval
+        dlo, dhi = r.default_interval
+        text += (f"; {r.event.noun} rate {100 * r.rate:.1f} % [{100 * lo:.1f}, {100 * hi:.1f}] vs "
+                 f"{100 * r.default_rate:.1f} % [{100 * dlo:.1f}, {100 * dhi:.1f}] (95 %)")
+    return text + f"; {100 * (s.share_worse or 0):.1f} % of states worse"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import base64
 import html
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import matplotlib
@@ -13,9 +14,23 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LogNorm, SymLogNorm  # noqa: E402
 
+from f3l_cli.reports.grid_report import Cell, GridReport  # noqa: E402
+from f3l_cli.reports.held_out import line  # noqa: E402
+from f3l_cli.tasks.reporting import Event  # noqa: E402
 
-def _values(cells, key):
-    return np.array([np.nan if c.get(key) is None else c[key] for c in cells], dtype=float)
+
+def _values(cells: tuple[Cell, ...], key: str) -> np.ndarray:
+    return np.array([np.nan if c.values.get(key) is None else c.values[key] for c in cells], dtype=float)
+
+
+def _happened(cells: tuple[Cell, ...], key: str) -> np.ndarray:
+    """Per cell: did the event under ``key`` happen (in some repeat)?"""
+    return np.array([bool(c.values.get(key)) for c in cells])
+
+
+def _marks(cells: tuple[Cell, ...], events: list[Event], prefix: str) -> np.ndarray:
+    """Per cell, the marks of the events that happened there (``prefix`` "default_": to the defaults)."""
+    return np.array(["".join(e.mark for e in events if c.values.get(prefix + e.field)) for c in cells], dtype=object)
 
 
 def label(name: str, units: dict | None) -> str:
@@ -24,17 +39,18 @@ def label(name: str, units: dict | None) -> str:
     return f"{name} ({unit})" if unit else name
 
 
-def cost_table(ax, values: np.ndarray, fell: np.ndarray | None, rows: np.ndarray, cols: np.ndarray,
+def cost_table(ax, values: np.ndarray, marks: np.ndarray | None, rows: np.ndarray, cols: np.ndarray,
                *, title: str, row_label: str, col_label: str, norm=None, cmap="RdYlGn_r"):
-    """The thesis' cell tables (Figs. 5.13, 5.17): one coloured cell per state with its cost, F
-    where the robot fell. values: (len(rows), len(cols)). Returns the image for a colour bar."""
+    """The thesis' cell tables (Figs. 5.13, 5.17): one coloured cell per state with its cost and,
+    under it, its marks (the events that happened there). values and marks: (len(rows),
+    len(cols)). Returns the image for a colour bar."""
     im = ax.imshow(values, cmap=cmap, norm=norm, aspect="auto")
     for r in range(values.shape[0]):
         for c in range(values.shape[1]):
             v = values[r, c]
             text = "n/a" if np.isnan(v) else f"{v:.2f}" if abs(v) < 10 else f"{v:.3g}"
-            if fell is not None and fell[r, c]:
-                text += "\nF"
+            if marks is not None and marks[r, c]:
+                text += "\n" + marks[r, c]
             ax.text(c, r, text, ha="center", va="center", fontsize=6.5)
     ax.set_xticks(range(len(cols)), [f"{v:+.2f}" for v in cols], fontsize=7)
     ax.set_yticks(range(len(rows)), [f"{v:+.2f}" for v in rows], fontsize=7)
@@ -42,29 +58,29 @@ def cost_table(ax, values: np.ndarray, fell: np.ndarray | None, rows: np.ndarray
     return im
 
 
-def grid_figure(path: Path, states: tuple[str, ...], axes, varying: list[int], cells: list[dict], *,
-                units: dict | None = None) -> None:
+def grid_figure(path: Path, report: GridReport) -> None:
     """Policy, defaults and difference: cell tables for 2-D grids, curves for 1-D ones.
 
     Policy and defaults each get their own logarithmic colour scale (one shared scale flattens
-    the better of the two), each bar labelled with what it measures; falls are marked F; the
-    state axes carry the task's units."""
+    the better of the two), each bar labelled with what it measures; the task's events are
+    marked in the cells they happened in, each mark named in the title; the state axes carry
+    the task's units."""
+    cells, states, axes, varying, units = report.cells, report.states, report.axes, report.varying, report.units
+    events = [count.event for count in report.summary.events]
     cost, base = _values(cells, "cost"), _values(cells, "default_cost")
-    has_falls = "fell" in cells[0]
-    fell = np.array([bool(c.get("fell")) for c in cells])
-    base_fell = np.array([bool(c.get("default_fell")) for c in cells])
-    marks = " (F: fell)" if has_falls else ""
+    titled = "".join(f" ({e.mark}: {e.field})" for e in events)
     if len(varying) == 2:
         i, j = varying
         shape = (len(axes[i]), len(axes[j]))
         rows, cols = label(states[i], units), label(states[j], units)
         fig, ax = plt.subplots(1, 3, figsize=(17, 5.2))
-        for k, (v, f, title) in enumerate(((cost, fell, "policy"), (base, base_fell, "task defaults"))):
+        for k, (v, prefix, title) in enumerate(((cost, "", "policy"), (base, "default_", "task defaults"))):
             g = v.reshape(shape)
             finite = g[np.isfinite(g) & (g > 0)]
             norm = LogNorm(vmin=finite.min(), vmax=finite.max()) if finite.size and finite.min() < finite.max() else None
-            im = cost_table(ax[k], g, f.reshape(shape) if has_falls else None, axes[i], axes[j], title=title + marks,
-                            row_label=rows, col_label=cols, norm=norm)
+            marks = _marks(cells, events, prefix).reshape(shape) if events else None
+            im = cost_table(ax[k], g, marks, axes[i], axes[j], title=title + titled, row_label=rows, col_label=cols,
+                            norm=norm)
             fig.colorbar(im, ax=ax[k], label=f"{title}: cost (no unit; log scale, its own)")
         d = (cost - base).reshape(shape)
         lim = np.nanmax(np.abs(d)) if np.isfinite(d).any() else 1.0
@@ -77,9 +93,10 @@ def grid_figure(path: Path, states: tuple[str, ...], axes, varying: list[int], c
         x = axes[varying[0]] if varying else np.arange(len(cells))
         ax.plot(x, cost, "o-", label="policy")
         ax.plot(x, base, "s--", label="task defaults")
-        if has_falls:
-            ax.plot(x[fell], cost[fell], "rx", ms=10, label="fell (policy)")
-            ax.plot(x[base_fell], base[base_fell], "r+", ms=10, label="fell (defaults)")
+        for e in events:
+            mine, theirs = _happened(cells, e.field), _happened(cells, "default_" + e.field)
+            ax.plot(x[mine], cost[mine], "rx", ms=10, label=f"{e.field} (policy)")
+            ax.plot(x[theirs], base[theirs], "r+", ms=10, label=f"{e.field} (defaults)")
         ax.set(xlabel=label(states[varying[0]], units) if varying else "cell", ylabel="cost (no unit; log scale)")
         ax.set_yscale("log")
         ax.legend()
@@ -89,32 +106,37 @@ def grid_figure(path: Path, states: tuple[str, ...], axes, varying: list[int], c
     plt.close(fig)
 
 
-def scatter_figure(path: Path, states: tuple[str, ...], varying: list[int], cells: list[dict], *,
-                   units: dict | None = None) -> None:
-    """A held-out set: the states coloured by policy − defaults (green: lower; x: the policy fell
-    in some repeat), and the policy's cost against the defaults' state by state (log-log; below
-    the diagonal is better)."""
+def scatter_figure(path: Path, report: GridReport) -> None:
+    """A held-out set: the states coloured by policy − defaults (green: lower; linear within the
+    tolerance; x: the task's first event, in some repeat), and the policy's cost against the
+    defaults' state by state (log-log; below the diagonal is better)."""
+    cells, states, varying, units = report.cells, report.states, report.varying, report.units
+    event = report.summary.events[0].event if report.summary.events else None
     cost, base = _values(cells, "cost"), _values(cells, "default_cost")
-    fell = np.array([bool(c.get("fell")) for c in cells])
-    base_fell = np.array([bool(c.get("default_fell")) for c in cells])
-    xy = np.array([list(c["state"].values()) for c in cells], dtype=float)
+    xy = np.array([list(c.state.values()) for c in cells], dtype=float)
     fig, ax = plt.subplots(1, 2, figsize=(12, 5))
     d = cost - base
     lim = float(np.nanmax(np.abs(d))) if np.isfinite(d).any() else 1.0
     i = varying[0] if varying else 0
     j = varying[1] if len(varying) > 1 else None
     y = xy[:, j] if j is not None else np.zeros(len(cells))
-    norm = SymLogNorm(linthresh=0.05, vmin=-max(lim, 0.05), vmax=max(lim, 0.05))
+    tolerance = report.summary.tolerance
+    norm = SymLogNorm(linthresh=tolerance, vmin=-max(lim, tolerance), vmax=max(lim, tolerance))
     sc = ax[0].scatter(xy[:, i], y, c=d, cmap="RdYlGn_r", norm=norm, s=60, edgecolors="k", linewidths=0.4)
-    ax[0].scatter(xy[fell, i], y[fell], marker="x", c="k", s=90, label="the policy fell (some repeat)")
-    fig.colorbar(sc, ax=ax[0], label="policy cost − defaults' cost (symmetric log, linear within ±0.05)")
+    ok = np.isfinite(cost) & np.isfinite(base) & (cost > 0) & (base > 0)
+    groups: tuple[tuple[np.ndarray, str, str], ...] = ((ok, "o", "states"),)
+    mine = np.zeros(len(cells), dtype=bool)
+    if event is not None:
+        mine, theirs = _happened(cells, event.field), _happened(cells, "default_" + event.field)
+        ax[0].scatter(xy[mine, i], y[mine], marker="x", c="k", s=90, label=f"the policy {event.field} (some repeat)")
+        groups = ((ok & ~mine & ~theirs, "o", f"neither {event.field}"), (ok & theirs & ~mine, "s", f"defaults {event.field}"),
+                  (ok & mine, "x", f"policy {event.field}"))
+    fig.colorbar(sc, ax=ax[0], label=f"policy cost − defaults' cost (symmetric log, linear within ±{tolerance:g})")
     ax[0].set(xlabel=label(states[i], units), ylabel=label(states[j], units) if j is not None else "",
               title="held-out states: policy − defaults")
-    if fell.any():
+    if mine.any():
         ax[0].legend(loc="best", fontsize=8)
-    ok = np.isfinite(cost) & np.isfinite(base) & (cost > 0) & (base > 0)
-    for mask, mark, text in ((ok & ~fell & ~base_fell, "o", "neither fell"), (ok & base_fell & ~fell, "s", "defaults fell"),
-                             (ok & fell, "x", "policy fell")):
+    for mask, mark, text in groups:
         if mask.any():
             ax[1].scatter(base[mask], cost[mask], marker=mark, label=text)
     if ok.any():
@@ -130,7 +152,7 @@ def scatter_figure(path: Path, states: tuple[str, ...], varying: list[int], cell
     plt.close(fig)
 
 
-def chains(curves: dict[str, list], ranges: dict[str, list] | None = None) -> list[list[str]]:
+def chains(curves: Mapping[str, Sequence], ranges: Mapping[str, Sequence] | None = None) -> list[list[str]]:
     """Steps grouped for plotting: steps tested on the same ranges share a panel, in order (the
     thesis' Fig. 5.16 draws frontal, lateral and omni steps as three panels)."""
     groups: dict[str, list[str]] = {}
@@ -140,8 +162,8 @@ def chains(curves: dict[str, list], ranges: dict[str, list] | None = None) -> li
     return list(groups.values())
 
 
-def curve_panels(curves: dict[str, list], ranges: dict[str, list] | None = None,
-                 after: dict[str, list] | None = None) -> list[list[tuple[str, int]]]:
+def curve_panels(curves: Mapping[str, Sequence], ranges: Mapping[str, Sequence] | None = None,
+                 after: Mapping[str, Sequence[str]] | None = None) -> list[list[tuple[str, int]]]:
     """The learning-curve panels as (step, rollout offset) lists: steps tested on the same
     ranges share a panel, and a step starts where the panel's last step it comes after (in the
     DAG, directly or not) ended, at 0 when it comes after none: independent steps are laid
@@ -172,8 +194,8 @@ def curve_panels(curves: dict[str, list], ranges: dict[str, list] | None = None,
     return panels
 
 
-def curve_figure(path: Path, curves: dict[str, list], ranges: dict[str, list] | None = None, *,
-                 after: dict[str, list] | None = None, states: tuple[str, ...] | None = None,
+def curve_figure(path: Path, curves: Mapping[str, Sequence], ranges: Mapping[str, Sequence] | None = None, *,
+                 after: Mapping[str, Sequence[str]] | None = None, states: tuple[str, ...] | None = None,
                  units: dict | None = None) -> None:
     """Learning curves: one panel per group of steps tested on the same ranges (titled with
     them), laid out by :func:`curve_panels` (a continuing step as in Fig. 5.16)."""
@@ -198,7 +220,7 @@ def curve_figure(path: Path, curves: dict[str, list], ranges: dict[str, list] | 
     plt.close(fig)
 
 
-def _tested_on(ranges: list, states: tuple[str, ...], units: dict | None) -> str:
+def _tested_on(ranges: Sequence, states: tuple[str, ...], units: dict | None) -> str:
     parts = []
     for name, (lo, hi) in zip(states, ranges):
         unit = f" {units[name]}" if units and name in units else ""
@@ -206,38 +228,39 @@ def _tested_on(ranges: list, states: tuple[str, ...], units: dict | None) -> str
     return "tested on " + ", ".join(parts)
 
 
-def html_report(path: Path, report: dict, images: list[Path]) -> None:
+def html_report(path: Path, report: GridReport, images: list[Path]) -> None:
+    """One page that needs nothing beside it: where the report came from, the summary, the
+    figures inlined, a row per cell."""
     imgs = "".join(f'<p><img alt="{p.name}" src="data:image/png;base64,{base64.b64encode(p.read_bytes()).decode()}"></p>'
                    for p in images)
-    states = list(report["cells"][0]["state"]) if report["cells"] else []
-    falls = "falls" in report
+    events = [count.event for count in report.summary.events]
 
-    def value(c, k):
-        v = c.get(k)
-        mark = " F" if falls and c.get("fell" if k == "cost" else "default_fell") else ""
-        return "failed" if v is None else f"{v:.4g}{mark}"
-    rows = "".join("<tr>" + "".join(f"<td>{v:.4g}</td>" for v in c["state"].values())
-                   + "".join(f"<td>{value(c, k)}</td>" for k in ("cost", "default_cost")) + "</tr>"
-                   for c in report["cells"])
+    def value(c: Cell, prefix: str) -> str:
+        v = c.values.get(prefix + "cost")
+        marks = "".join(f" {e.mark}" for e in events if c.values.get(prefix + e.field))
+        return "failed" if v is None else f"{v:.4g}{marks}"
+    rows = "".join("<tr>" + "".join(f"<td>{v:.4g}</td>" for v in c.state.values())
+                   + "".join(f"<td>{value(c, prefix)}</td>" for prefix in ("", "default_")) + "</tr>"
+                   for c in report.cells)
     fmt = lambda v: "n/a" if v is None else f"{v:.4g}"  # noqa: E731
     context = "".join(f"<tr><th align=left>{html.escape(k)}</th><td>{html.escape(str(v))}</td></tr>" for k, v in (
-        ("source", report.get("source")), ("structure", report.get("structure")), ("seed", report.get("seed")),
-        ("overrides", " ".join(report.get("overrides") or []) or "none"), ("task", report.get("task")),
-        ("grid" if "grid" in report else "held-out set", report.get("grid", report.get("random"))),
-        ("evaluated", report.get("evaluated"))))
-    summary = (f"mean cost <b>{fmt(report['mean_cost'])}</b> vs the defaults' <b>{fmt(report['default_mean_cost'])}</b>"
-               f" (ratio {fmt(report['ratio'])}); {report['cells_worse']} cells worse, {report['cells_better']} "
-               f"better by more than {report['tolerance']}; failed cells {report['failed_cells']}")
-    if falls:
-        summary += f"; falls {report['falls']} vs {report['default_falls']} (F)"
-    if "held_out" in report:
-        from f3l_cli.reports.held_out import line
-        summary += f"</p><p>{html.escape(line(report))}"
-    body = (f"<h1>f3l evaluation: {html.escape(report['policy'])} policy</h1>"
-            f"<table>{context}</table><p>primitives: {html.escape(', '.join(report['primitives']))}</p>"
+        ("source", report.source), ("structure", report.structure), ("seed", report.seed),
+        ("overrides", " ".join(report.overrides) or "none"),
+        ("task", {"performer": report.performer, "options": report.task_options}),
+        ("grid" if report.held_out is None else "held-out set", report.where()), ("evaluated", report.evaluated)))
+    s = report.summary
+    summary = (f"mean cost <b>{fmt(s.cost.mean)}</b> vs the defaults' <b>{fmt(s.cost.default_mean)}</b>"
+               f" (ratio {fmt(s.cost.ratio)}); {s.cost.worse} cells worse, {s.cost.better} "
+               f"better by more than {s.tolerance}; failed cells {s.failed_cells}")
+    for count in s.events:
+        summary += f"; {count.event.plural} {count.policy} vs {count.defaults} ({count.event.mark})"
+    if report.held_out is not None:
+        summary += f"</p><p>{html.escape(line(report.held_out, report.held_out_seed))}"
+    body = (f"<h1>f3l evaluation: {html.escape(report.policy)} policy</h1>"
+            f"<table>{context}</table><p>primitives: {html.escape(', '.join(report.primitives))}</p>"
             f"<p>{summary}</p>{imgs}"
             "<table border=1 cellpadding=3><tr>"
-            + "".join(f"<th>{html.escape(label(s, report.get('units')))}</th>" for s in states)
+            + "".join(f"<th>{html.escape(label(name, report.units))}</th>" for name in report.states)
             + "<th>cost</th><th>defaults</th></tr>" + rows + "</table>")
     path.write_text(f"<!doctype html><html><head><meta charset='utf-8'><title>f3l evaluation</title></head>"
                     f"<body style='font-family:sans-serif'>{body}</body></html>", encoding="utf-8")

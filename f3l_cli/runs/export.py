@@ -31,22 +31,18 @@ def run_policy(path: str | Path, step: str | None = None) -> tuple[Policy, Plan,
                        "or use a completed step with --step")
     primitives = policy(plan, rd, step)
     learn = [plan.step(step)] if step is not None and isinstance(plan.step(step), LearnStep) else plan.learn_steps
-    ranges = {name: [min(s.ranges[i][0] for s in learn), max(s.ranges[i][1] for s in learn)]
-              for i, name in enumerate(plan.states)}
-    source = {
-        "run_dir": str(rd.path), "step": step, "exported": utc_now(), "structure_name": plan.name,
-        "structure": structure_copy(rd),
-        "resolved": plan.resolved(), "overrides": rd.info().overrides, "seed": plan.seed,
-        "fingerprints": {p.name: p.fingerprint() for p in primitives},
-        "run_fingerprints": {n: v["sha256"] for n, v in fingerprints(plan, rd).items()},
-        "training_ranges": ranges, "curves": curves(plan, rd),
-        "evaluation": {"options": plan.evaluation_options, "grid": [a.spec for a in plan.evaluation_grid]},
-        "search_path": list(plan.search_path),
-        "test_ranges": {s.id: [list(r) for r in s.ranges] for s in plan.learn_steps},
-    }
+    source = {"run_dir": str(rd.path), "step": step, "exported": utc_now(), "structure": structure_copy(rd),
+              "resolved": plan.resolved(),
+              "run_fingerprints": {n: v["sha256"] for n, v in fingerprints(plan, rd).items()}}
     pol = Policy(tuple(primitives), plan.combine, plan.states, plan.parameters, plan.space, plan.performer,
                  dict(plan.task_options), plan.task_states, plan.task_space, plan.task_parameters,
-                 plan.task_defaults, source)
+                 plan.task_defaults, source, structure_name=plan.name, seed=plan.seed,
+                 overrides=tuple(rd.info().overrides), fingerprints={p.name: p.fingerprint() for p in primitives},
+                 training_ranges={name: (min(s.ranges[i][0] for s in learn), max(s.ranges[i][1] for s in learn))
+                                  for i, name in enumerate(plan.states)},
+                 test_ranges={s.id: tuple(s.ranges) for s in plan.learn_steps}, curves=curves(plan, rd),
+                 evaluation_options=plan.evaluation_options,
+                 evaluation_grid=tuple(a.spec for a in plan.evaluation_grid), search_path=tuple(plan.search_path))
     return pol, plan, rd
 
 
@@ -87,11 +83,11 @@ def open_policy(path: str | Path, step: str | None = None) -> Policy:
     return run_policy(path, step)[0]
 
 
-def curves(plan: Plan, rd: RunDir) -> dict[str, list]:
-    """Per learning step: [rollouts, mean test cost] points (cost None where every test rollout
+def curves(plan: Plan, rd: RunDir) -> dict[str, tuple[tuple[int, float | None], ...]]:
+    """Per learning step: (rollouts, mean test cost) points (cost None where every test rollout
     failed), from results or checkpoints."""
     out = {}
     for s in plan.learn_steps:
-        out[s.id] = [[int(c.rollouts), None if c.cost is None or (isinstance(c.cost, float) and math.isnan(c.cost))
-                      else c.cost] for c in rd.test_curve(s.id)]
+        out[s.id] = tuple((int(c.rollouts), None if c.cost is None or (isinstance(c.cost, float) and math.isnan(c.cost))
+                           else c.cost) for c in rd.test_curve(s.id))
     return out

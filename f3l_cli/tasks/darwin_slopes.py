@@ -24,6 +24,7 @@ from f3l_cli.errors import InputError
 from f3l_cli.sim.defaults import DEFAULTS, GAIT_PARAMETERS
 from f3l_cli.sim.episode_config import EpisodeConfig, Noise, named_as
 from f3l_cli.sim.feedback import FeedbackSwitches
+from f3l_cli.tasks.reporting import Cost, Event, Reporting
 
 EPISODE = EpisodeConfig()  # the episode settings' defaults, which the options share
 #: the option that sets an episode setting of another name, for the errors that name it
@@ -37,6 +38,8 @@ class DarwinSlopes:
     state_space = {"s_frontal": (-0.2, 0.2), "s_lateral": (-0.2, 0.2)}
     parameters = {name: DEFAULTS[name] for name in GAIT_PARAMETERS}
     units = {"s_frontal": "rad", "s_lateral": "rad", **{name: "deg" for name in GAIT_PARAMETERS}}
+    #: the reports count falls (F) and compare the thesis' cost too: the options may change the one learned on
+    reporting = Reporting(events=(Event("fell", noun="fall", mark="F"),), costs=(Cost("thesis_cost", name="thesis"),))
 
     def __init__(self, *, fade_s: float = EPISODE.fade_s, hold_s: float = EPISODE.hold_s,
                  ankle_feedback: bool = EPISODE.switches.ankle_pitch,

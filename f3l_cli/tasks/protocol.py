@@ -16,7 +16,9 @@ Optionally, a class attribute ``units = {name: unit}`` gives the unit of states 
 ("rad", "deg") for the reports' axes. Optionally, ``summary(state, params) -> dict`` returns the cost under "cost" together with
 JSON values that explain it (a walking task: "fell", "fall_time", the thesis' cost beside a
 modified one); when it exists the framework calls it instead of ``cost`` and keeps the rest in
-the recording and the evaluation reports.
+the recording and the evaluation reports. Optionally, ``reporting =``
+:class:`~f3l_cli.tasks.reporting.Reporting` names the summary fields the reports count and
+compare (the robot's falls, the thesis' cost) and the cost difference they call worse.
 
 Randomness. A task whose ``cost`` (or ``summary``, when it has one) accepts a keyword ``rng``
 is called with ``rng=`` a ``numpy.random.Generator`` of its own for that very rollout, built
@@ -39,6 +41,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from f3l_cli.errors import TaskError
+from f3l_cli.tasks.reporting import Reporting
 
 
 class Task(Protocol):
@@ -91,6 +94,9 @@ def check_task_class(cls: type, label: str) -> None:
             raise TaskError(f"task {label}: parameters[{name!r}] must be a finite number, got {default!r}")
     if not callable(getattr(cls, "cost", None)):
         raise TaskError(f"task {label}: needs a method cost(state, params) -> float")
+    reporting = getattr(cls, "reporting", None)
+    if reporting is not None and not isinstance(reporting, Reporting):
+        raise TaskError(f"task {label}: class attribute reporting must be a f3l_cli.tasks.reporting.Reporting")
 
 
 def build_task(cls: type, options: dict[str, Any], label: str) -> Task:

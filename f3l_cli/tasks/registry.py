@@ -90,6 +90,10 @@ class TaskRef:
     options: dict
     search_path: tuple[str, ...] = ()
 
-    def build(self):
+    def load_class(self) -> type:
+        """The task's class, its module found where a worker finds it."""
         add_search_path(*self.search_path)
-        return build_task(task_class(self.performer), dict(self.options), self.performer)
+        return task_class(self.performer)
+
+    def build(self):
+        return build_task(self.load_class(), dict(self.options), self.performer)

@@ -67,7 +67,7 @@ def test_export_round_trips_the_final_policy_without_the_run_directory(finished,
     shutil.rmtree(copy)  # the file stands alone
     loaded = Policy.load(tmp_path / "p.npz")
     np.testing.assert_array_equal(loaded.offsets(states), expected)
-    assert loaded.source["fingerprints"] == {p.name: p.fingerprint() for p in loaded.primitives}
+    assert loaded.fingerprints == {p.name: p.fingerprint() for p in loaded.primitives}
     assert loaded.source["structure"] == STRUCTURE
     assert loaded.task_options == {} and loaded.performer == "synthetic_robot"
     with np.load(tmp_path / "p.npz", allow_pickle=False) as data:  # plain arrays: no pickle needed
@@ -124,14 +124,19 @@ def test_walk_with_a_policy_runs_its_parameters_at_the_slopes(finished, tmp_path
 
 
 def test_the_summary_counts_cells_worse_by_each_cost_and_falls():
-    from f3l_cli.reports.evaluate import TOLERANCE, summarize
-    cell = lambda c, d, t, dt, fell=False, dfell=False: {  # noqa: E731
-        "cost": c, "default_cost": d, "thesis_cost": t, "default_thesis_cost": dt, "fell": fell, "default_fell": dfell}
-    cells = [cell(0.1, 0.3, 0.1, 0.3),                        # better by both costs
+    from f3l_cli.reports.aggregate import summarize
+    from f3l_cli.reports.grid_report import Cell
+    from f3l_cli.tasks.darwin_slopes import DarwinSlopes
+    from f3l_cli.tasks.reporting import TOLERANCE
+    cell = lambda c, d, t, dt, fell=False, dfell=False: Cell.from_json({  # noqa: E731
+        "state": {}, "parameters": {}, "cost": c, "default_cost": d, "thesis_cost": t, "default_thesis_cost": dt,
+        "fell": fell, "default_fell": dfell})
+    cells = (cell(0.1, 0.3, 0.1, 0.3),                        # better by both costs
              cell(2.2, 0.9, 0.2, 0.9, fell=True),             # worse by the penalized cost, better by the thesis'
              cell(0.2, 0.2 - TOLERANCE / 2, 0.2, 0.1),        # within the tolerance; worse by the thesis'
-             cell(0.1, 2.5, 0.1, 0.5, dfell=True)]
-    s = summarize(cells)
+             cell(0.1, 2.5, 0.1, 0.5, dfell=True))
+    assert DarwinSlopes.reporting.tolerance == TOLERANCE == 0.05  # the robot's reports judge as they always did
+    s = summarize(cells, DarwinSlopes.reporting).to_json()  # the keys every report of the robot has carried
     assert (s["cells_worse"], s["cells_better"]) == (1, 2)
     assert (s["thesis_cells_worse"], s["thesis_cells_better"]) == (1, 3)
     assert (s["falls"], s["default_falls"]) == (1, 1)

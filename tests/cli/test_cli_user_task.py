@@ -174,6 +174,46 @@ def test_graph_and_validate_outputs(project):
     assert resolved["steps"]["1"]["learn"]["bowl"]["settings"]["lambda"] == 2.0
 
 
+SLIPPERY = '''
+import numpy as np
+from mytask import Reach
+from f3l_cli.tasks.reporting import Cost, Event, Reporting
+
+class Slippery(Reach):
+    """Reach with a summary: the hand slips where the error is large; the effort is another cost."""
+    reporting = Reporting(events=(Event("slipped", noun="slip", mark="S"),), costs=(Cost("effort", name="effort"),),
+                          tolerance=0.01)
+
+    def summary(self, state, params):
+        cost = self.cost(state, params)
+        return {"cost": cost, "slipped": cost > 0.3, "effort": 0.1 + float(np.sum(np.asarray(params) ** 2))}
+'''
+
+
+def test_a_user_tasks_reporting_names_its_reports_fields_and_judges_by_its_tolerance(project):
+    """What a task declares, its reports show, under its names: no robot's falls anywhere."""
+    folder, cwd = project
+    (folder / "slippery.py").write_text(SLIPPERY)
+    (folder / "slippery.yaml").write_text(STRUCTURE.replace("mytask:Reach", "slippery:Slippery")
+                                          .replace("samplesToStop: 600", "samplesToStop: 100"))
+    run = f3l("run", folder / "slippery.yaml", "--run-dir", cwd / "run", cwd=cwd).stdout.strip().splitlines()[-1]
+    ev = f3l("evaluate", run, "--grid", "s=-1:1:5", "--grid", "w=0:2:3", "--json", cwd / "e.json", cwd=cwd)
+    report = json.loads((cwd / "e.json").read_text())
+    cells = report["cells"]
+    assert report["tolerance"] == 0.01
+    assert report["cells_worse"] == sum(c["cost"] > c["default_cost"] + 0.01 for c in cells)
+    assert report["slips"] == sum(c["slipped"] for c in cells) and report["default_slips"] > 0
+    assert report["effort_cells_better"] == sum(c["effort"] < c["default_effort"] - 0.01 for c in cells)
+    assert report["mean_effort"] > 0 and not any("fall" in key or "thesis" in key for key in report)
+    with open(os.path.join(ev.stdout.strip(), "grid.csv")) as f:
+        assert next(csv.reader(f))[-4:] == ["slipped", "default_slipped", "effort", "default_effort"]
+    assert f"slips {report['slips']} vs {report['default_slips']} (S)" in " ".join(ev.stderr.split())
+    held = f3l("evaluate", run, "--random", 8, "--json", cwd / "r.json", cwd=cwd)
+    stats = json.loads((cwd / "r.json").read_text())["held_out"]
+    assert {"slip_rate", "slip_rate_95", "states_with_a_slip", "default_slip_rate", "slip_ratio"} <= set(stats)
+    assert "slip rate" in " ".join(held.stderr.split())
+
+
 GLOBAL_NOISE = '''
 import numpy as np
 from mytask import Reach

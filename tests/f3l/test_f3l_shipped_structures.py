@@ -40,7 +40,7 @@ def test_the_shipped_policy_was_learned_by_the_shipped_mujoco_structure():
     assert policy.performer == "darwin_slopes" and policy.states == ("s_frontal", "s_lateral")
     assert policy.task_options["engine"] == "mujoco"
     assert policy.source["structure"] == (root / "learning_structures" / "darwin_slopes_mujoco.yaml").read_text()
-    assert len(policy.source["fingerprints"]) == 8 and policy.source["overrides"] == []
+    assert len(policy.fingerprints) == 8 and policy.overrides == ()
 
 
 MAX_HINTS = 6  # a person's prior knowledge, not a table searched at the test cells
@@ -63,7 +63,7 @@ def test_the_hint_rule_refuses_the_cell_search_oracle():
     assert max(counts) == 81 > MAX_HINTS
 
 
-@pytest.mark.parametrize("policy_path, structure_path", [
+COMMITTED = [
     ("learning_structures/policies/darwin_slopes_mujoco.npz", "learning_structures/darwin_slopes_mujoco.yaml"),
     ("benchmarks/oracle/darwin_slopes_quick.npz", "benchmarks/oracle/darwin_slopes_quick.yaml"),
     ("benchmarks/darwin_pilots/quick_lean.npz", "benchmarks/darwin_pilots/quick_lean.yaml"),
@@ -72,7 +72,10 @@ def test_the_hint_rule_refuses_the_cell_search_oracle():
     ("benchmarks/darwin_pilots/quick_hinted.npz", "benchmarks/darwin_pilots/quick_hinted.yaml"),
     ("benchmarks/darwin_pilots/quick_cellwise.npz", "benchmarks/darwin_pilots/quick_cellwise.yaml"),
     ("benchmarks/darwin_pilots/quick_defaults.npz", "benchmarks/darwin_pilots/quick_defaults.yaml"),
-])
+]
+
+
+@pytest.mark.parametrize("policy_path, structure_path", COMMITTED)
 def test_a_committed_policy_s_structure_still_resolves_as_its_run_did(policy_path, structure_path):
     """A committed policy carries its structure's text and its run's resolved structure, which
     today's compiler still produces (settings added since, at their defaults, aside): the policy
@@ -85,3 +88,31 @@ def test_a_committed_policy_s_structure_still_resolves_as_its_run_did(policy_pat
     assert policy.source["structure"] == text  # the docs say so: the policy came from this file
     plan = compile_source(load_text(text, structure_path), [])
     assert differences(json.loads(json.dumps(plan.resolved(), default=str)), policy.source["resolved"]) == []
+
+
+@pytest.mark.parametrize("policy_path", [p for p, _ in COMMITTED])
+def test_a_committed_policy_saved_again_keeps_its_header(policy_path, tmp_path):
+    """The typed fields read the keys `f3l export` has always written, and write them back."""
+    from f3l_cli.f3l.policy import Policy
+    from f3l_cli.storage import read_npz
+    root = Path(__file__).parents[2]
+    Policy.load(root / policy_path).save(tmp_path / "again.npz")
+    assert read_npz(tmp_path / "again.npz")[1] == read_npz(root / policy_path)[1]
+
+
+def test_a_policy_file_older_than_a_provenance_key_loads_with_its_default(tmp_path):
+    """Before the evaluation block, the ranges and the curves travelled in the file: such a file
+    loads, and is evaluated on the task's whole range."""
+    from f3l_cli.f3l.policy import Policy
+    from f3l_cli.reports.evaluation import parse_grid
+    from f3l_cli.storage import read_npz, write_npz
+    arrays, meta = read_npz(Path(__file__).parents[2] / COMMITTED[0][0])
+    for key in ("training_ranges", "test_ranges", "curves", "evaluation", "search_path", "overrides"):
+        del meta["source"][key]
+    write_npz(tmp_path / "old.npz", arrays, meta)
+    policy = Policy.load(tmp_path / "old.npz")
+    assert (policy.training_ranges, policy.test_ranges, policy.curves) == ({}, {}, {})
+    assert (policy.evaluation_grid, policy.evaluation_options, policy.search_path, policy.overrides) == ((), {}, (), ())
+    assert policy.structure_name == "darwin-slopes-mujoco" and policy.seed == 1 and len(policy.fingerprints) == 8
+    assert set(policy.source) == {"run_dir", "step", "exported", "structure", "resolved", "run_fingerprints"}
+    assert [(a[0], a[-1], len(a)) for a in parse_grid(policy, [])] == [(-0.2, 0.2, 9), (-0.2, 0.2, 9)]

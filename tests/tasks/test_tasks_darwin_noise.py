@@ -8,7 +8,8 @@ import json
 
 import numpy as np
 
-from f3l_cli.reports.evaluate import cell_seed, evaluate
+from f3l_cli.reports.evaluate import evaluate
+from f3l_cli.reports.evaluation import cell_seed
 from f3l_cli.runs.session import start
 from f3l_cli.tasks.darwin_slopes import DarwinSlopes
 from f3l_cli.tasks.rollout import generator
