@@ -119,7 +119,8 @@ class Runner:
         while changed:
             changed = False
             for step in self.plan.steps:
-                if step.id in completed or step.id in active or not all(d in completed for d in step.after):
+                # every step it comes after, near or far (a resumed run may be redoing one of them)
+                if step.id in completed or step.id in active or not step.ancestors <= completed:
                     continue
                 if isinstance(step, LearnStep):
                     active[step.id] = self._start(step)

@@ -1,6 +1,8 @@
 """rolloutTimeout: a rollout that hangs is stopped, its worker replaced, and it is recorded as a
 failed rollout with the reason; the run goes on. (On Ray: test_execution_ray.py.)"""
 
+import json
+
 HANG = "{hang_above: 0.85}"  # the task sleeps for 10 minutes when s > 0.85
 
 
@@ -29,4 +31,5 @@ def test_a_time_out_is_a_setting_of_the_step(tmp_path, tools):
     bad = tools.f3l("validate", structure, "--set", "defaults.rolloutTimeout=-1", check=False)
     assert bad.returncode == 2 and "rolloutTimeout" in bad.stderr and "greater than 0" in bad.stderr
     resolved = tools.f3l("validate", structure, "--resolved", "--set", "steps.2.settings.rolloutTimeout=30").stdout
-    assert '"rolloutTimeout": 30' in resolved and resolved.count("rolloutTimeout") == 1  # written only when set
+    timeouts = {sid: step["settings"]["rolloutTimeout"] for sid, step in json.loads(resolved)["steps"].items()}
+    assert timeouts == {"1": None, "2": 30}  # a step's own setting, no other's
