@@ -28,7 +28,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 ROOT = Path(__file__).resolve().parents[1]
 
 from f3l_cli.recording.mcap_io import read_messages  # noqa: E402
-from f3l_cli.runs.runner import fingerprints  # noqa: E402
+from f3l_cli.runs.results import fingerprints  # noqa: E402
 from f3l_cli.runs.session import load_plan, start  # noqa: E402
 
 

@@ -30,7 +30,7 @@ def describe(path: str | Path) -> dict:
         return describe_recording(path)
     rd = RunDir.open(path, lock=False)
     info = rd.info()
-    from f3l_cli.runs.runner import fingerprints
+    from f3l_cli.runs.results import fingerprints
     from f3l_cli.runs.session import load_plan
     plan = load_plan(rd)
     completed = set(rd.completed_steps())

@@ -9,8 +9,8 @@ from pathlib import Path
 from f3l_cli.errors import F3lError
 from f3l_cli.f3l.plan import LearnStep, Plan
 from f3l_cli.f3l.policy import Policy
+from f3l_cli.runs.results import fingerprints, policy
 from f3l_cli.runs.rundir import RunDir, utc_now
-from f3l_cli.runs.runner import fingerprints, policy
 from f3l_cli.runs.session import load_plan
 from f3l_cli.runs.shipped import policies, resolve_policy
 

@@ -12,13 +12,10 @@ what the step asks for again, bit for bit) instead of re-run: the robot's time i
 from __future__ import annotations
 
 import logging
-import signal
 import time
 from collections import deque
 from concurrent.futures import FIRST_COMPLETED, Future, wait
 from dataclasses import dataclass, field
-
-import numpy as np
 
 from f3l_cli.errors import Interrupted
 from f3l_cli.execution.executor import finished
@@ -29,6 +26,7 @@ from f3l_cli.runs.progress import rollouts_left
 from f3l_cli.runs.records import StepResult
 from f3l_cli.runs.run_log import ROLLOUT, TEST, RunRecorder
 from f3l_cli.runs.rundir import RunDir, utc_now
+from f3l_cli.runs.signals import StopSignals
 from f3l_cli.tasks.rollout import Outcome
 
 log = logging.getLogger(__name__)
@@ -38,32 +36,6 @@ MAX_LOGGED_TRACEBACKS = 5  # per session; every one is in the recording anyway
 GLOBAL_RNG_WARNING = ("warning: the task draws from numpy's global random state (np.random.*), which no seed "
                       "of this run controls: the run will not repeat, nor a resume continue it the same way; "
                       "give cost() a keyword rng and draw from it (f3l check-task shows the difference)")
-
-
-class StopSignals:
-    """SIGINT/SIGTERM set a flag the runner checks between batches; a second Ctrl-C raises
-    KeyboardInterrupt at once (inside a rollout, too), which the session reports as an
-    interruption: the last checkpoint stands."""
-
-    def __init__(self):
-        self.reason: str | None = None
-        self._old = {}
-
-    def __enter__(self):
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            self._old[sig] = signal.signal(sig, self._handle)
-        return self
-
-    def _handle(self, signum, frame):
-        if self.reason is not None and signum == signal.SIGINT:
-            raise KeyboardInterrupt
-        self.reason = signal.Signals(signum).name
-        log.warning("%s: stopping after the rollouts in progress, then checkpointing "
-                    "(Ctrl-C again stops at once; the last checkpoint stands)", self.reason)
-
-    def __exit__(self, *exc):
-        for sig, old in self._old.items():
-            signal.signal(sig, old)
 
 
 @dataclass
@@ -297,32 +269,3 @@ def keep_for_resume(rundir: RunDir):
         return m["index"] < rollouts if topic == ROLLOUT else m["rollouts"] in tests
 
     return keep
-
-
-def fingerprints(plan: Plan, rundir: RunDir) -> dict[str, dict]:
-    """SHA-256 per primitive of the final policy (the plan's result), for the steps completed so far."""
-    completed = set(rundir.completed_steps())
-    out = {}
-    for name, version in plan.result:
-        if version in completed:
-            out[name] = {"sha256": rundir.step_result(version).primitives[name], "step": version}
-    return out
-
-
-def policy(plan: Plan, rundir: RunDir, step_id: str | None = None):
-    """The primitives of the final policy, or of a step's mix as it ended."""
-    if step_id is None:
-        pairs = plan.result
-    else:
-        step = plan.step(step_id)
-        if isinstance(step, LearnStep):
-            pairs = tuple((u.primitive, step.id) for u in step.learn) + step.fixed
-        else:
-            pairs = tuple((n, step.id) for n in step.outputs)
-    return [rundir.primitive(v, n) for n, v in pairs]
-
-
-def mix_offsets(plan: Plan, primitives, states: np.ndarray) -> np.ndarray:
-    from f3l_cli.f3l.mix import combine_outputs
-    outputs = [p(states, plan.states) for p in primitives]
-    return combine_outputs(plan.combine, outputs, [p.parameters for p in primitives], plan.parameters)

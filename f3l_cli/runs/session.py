@@ -20,9 +20,11 @@ from f3l_cli.runs.console import NAME as CONSOLE_LOG
 from f3l_cli.runs.console import ConsoleLog
 from f3l_cli.runs.progress import StepProgress
 from f3l_cli.runs.records import RunInfo
+from f3l_cli.runs.results import fingerprints
 from f3l_cli.runs.run_log import RunRecorder, missing_rollouts, recorded
 from f3l_cli.runs.rundir import PLAN_FILE, RunDir, read_json, utc_now
-from f3l_cli.runs.runner import Runner, StopSignals, fingerprints, keep_for_resume
+from f3l_cli.runs.runner import Runner, keep_for_resume
+from f3l_cli.runs.signals import StopSignals
 from f3l_cli.tasks.registry import TaskRef
 
 

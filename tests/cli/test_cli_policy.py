@@ -55,15 +55,17 @@ def finished(tmp_path_factory):
 def test_export_round_trips_the_final_policy_without_the_run_directory(finished, tmp_path):
     import shutil
 
-    from f3l_cli.runs.runner import mix_offsets
-    from f3l_cli.runs.runner import policy as run_primitives
+    from f3l_cli.f3l.mix import combine_outputs
+    from f3l_cli.runs.results import policy as run_primitives
     work, run = finished
     copy = tmp_path / "run"
     shutil.copytree(run, copy)
     f3l("export", copy, "-o", tmp_path / "p.npz", cwd=work)
     policy, plan, rd = run_policy(run)
     states = np.array([[-0.15, 0.1], [0.0, 0.0], [0.12, -0.17]])
-    expected = mix_offsets(plan, run_primitives(plan, rd), states)
+    primitives = run_primitives(plan, rd)  # the run's own primitives, mixed here by hand
+    expected = combine_outputs(plan.combine, [p(states, plan.states) for p in primitives],
+                               [p.parameters for p in primitives], plan.parameters)
     shutil.rmtree(copy)  # the file stands alone
     loaded = Policy.load(tmp_path / "p.npz")
     np.testing.assert_array_equal(loaded.offsets(states), expected)

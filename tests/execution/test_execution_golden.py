@@ -14,9 +14,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from f3l_cli.runs.runner import mix_offsets
-from f3l_cli.runs.runner import policy as run_primitives
-from f3l_cli.runs.session import load_plan, start
+from f3l_cli.runs.export import run_policy
+from f3l_cli.runs.session import start
 
 ROOT = Path(__file__).resolve().parents[2]
 GOLDEN = json.loads((Path(__file__).parent / "golden_offsets.json").read_text())
@@ -27,8 +26,7 @@ TOLERANCE = 1e-9
 def _offsets(tmp_path, structure, overrides, workers=1):
     rd = start(structure, out=None, run_dir=tmp_path / "run", seed=None, workers=workers,
                overrides=overrides, argv=["test"], progress=False)
-    plan = load_plan(rd)
-    return mix_offsets(plan, run_primitives(plan, rd), np.array(GOLDEN["states"]))
+    return run_policy(rd.path)[0].offsets(np.array(GOLDEN["states"]))
 
 
 def test_small_structure_keeps_its_policy(tmp_path):

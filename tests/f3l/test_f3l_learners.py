@@ -11,7 +11,7 @@ from f3l_cli.crkr import CCmaEsSettings, CRepsSettings, UnitSettings
 from f3l_cli.errors import StructureError
 from f3l_cli.f3l.compiler import compile_file, compile_source
 from f3l_cli.f3l.yaml_source import load_text
-from f3l_cli.runs.runner import fingerprints, policy
+from f3l_cli.runs.results import fingerprints, policy
 from f3l_cli.runs.session import load_plan, start
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -16,9 +16,11 @@ from f3l_cli.execution.executor import finished
 from f3l_cli.f3l.compiler import compile_file
 from f3l_cli.f3l.plan_file import plan_to_data
 from f3l_cli.recording.mcap_io import read_messages
+from f3l_cli.runs.results import fingerprints
 from f3l_cli.runs.run_log import ROLLOUT, STEP, RunRecorder, recorded
 from f3l_cli.runs.rundir import RunDir
-from f3l_cli.runs.runner import Runner, StopSignals, fingerprints, keep_for_resume
+from f3l_cli.runs.runner import Runner, keep_for_resume
+from f3l_cli.runs.signals import StopSignals
 from f3l_cli.tasks.registry import TaskRef
 from f3l_cli.tasks.rollout import evaluate
 
