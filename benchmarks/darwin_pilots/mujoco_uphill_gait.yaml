@@ -1,7 +1,7 @@
 # The thesis' learning structure for DARwIn-OP walking on slopes (section 5.3.5, Figs. 5.9-5.12),
 # learned by itself on MuJoCo: no hints from outside, every search inside the run, training
-# under servo and IMU noise, on the thesis' own 67 + 33 s episode. About 2 h 30 min with
-# --workers 2 on this project's 2-core machine:
+# under servo and IMU noise, on the thesis' own 67 + 33 s episode. Its run and wall time:
+# notebook section 17 (--workers 2 on this project's 2-core machine):
 #
 #   f3l run learning_structures/darwin_slopes_mujoco.yaml --workers 2
 #
