@@ -68,8 +68,9 @@ class StepSettings(_Model):
 
     samplesToStop: int = Field(1000, ge=1, description="The step ends once every learning unit has "
                                "this many new samples (accepted rollouts).")
-    maxRollouts: int | None = Field(None, ge=1, description="Hard stop in rollouts, accepted or not "
-                                    "(default 10 × samplesToStop), so a step that rejects everything ends.")
+    maxRollouts: int | None = Field(None, ge=1, description="Hard stop in rollouts, accepted or not, search "
+                                    "included (default 10 × samplesToStop plus the search's rollouts), so a "
+                                    "step that rejects everything ends.")
     batchSize: int = Field(1, ge=1, description="Rollouts drawn from one policy and evaluated in "
                            "parallel before training in order; 1 is the thesis.")
     checkpointEvery: int = Field(100, ge=1, description="Rollouts between checkpoints (at batch boundaries).")

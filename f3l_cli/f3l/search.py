@@ -87,6 +87,12 @@ class Search:
             return list(range(told, first))
         return self._finalists()[told - first:]
 
+    @property
+    def size(self) -> int:
+        """Every rollout the search takes: its first walks and all the rechecks."""
+        s = self.settings
+        return s.rollouts + len(self.points) * (s.finalists + 1) * s.recheck
+
     def total(self, told: int) -> int | None:
         """How many rollouts the search takes (None until its first walks are all told)."""
         first = self.settings.rollouts

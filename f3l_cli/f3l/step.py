@@ -144,7 +144,6 @@ class RolloutLoop:
                  restore: tuple[dict, dict] | None = None):
         self.plan, self.step, self.frame = plan, step, frame
         self.settings = step.settings
-        self.max_rollouts = self.settings.maxRollouts or 10 * self.settings.samplesToStop
         self.fixed = [inputs[name] for name, _ in step.fixed]
         self.test_states = test_grid(plan, step, self.settings.testStates)
         self._state_cols = [[plan.states.index(s) for s in self._signature(u.primitive)[0]] for u in step.learn]
@@ -156,6 +155,10 @@ class RolloutLoop:
                                  [self._signature(u.primitive)[1] for u in step.learn],
                                  lambda k: seed_sequence(plan.seed, step.id, SEARCH_STREAM, k))
             self.search_over = False
+        # the default hard stop is the sampling's and comes on top of the search (a search cut
+        # short trains no hints at all)
+        self.max_rollouts = self.settings.maxRollouts or (
+            10 * self.settings.samplesToStop + (self.search.size if self.search else 0))
         if restore is None:
             self.units: list = [  # CrKR++ units, or another learner's (``learner:``)
                 new_unit(u, inputs.get(u.primitive) if u.source else None,

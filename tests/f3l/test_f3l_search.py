@@ -144,6 +144,20 @@ def test_a_margin_keeps_the_incumbent_unless_a_move_beats_it_by_that_fraction():
     assert 1 <= kept < len(ratios)
 
 
+def test_the_default_hard_stop_comes_on_top_of_the_search():
+    """A search larger than 10 x samplesToStop still ends and hints its winners: the default
+    maxRollouts is the sampling's (a run's step 1 once stopped at 1,000 of its 1,800 search walks
+    and learned nothing)."""
+    plan = plan_of(STRUCTURE.replace("samplesToStop: 60", "samplesToStop: 5"))
+    loop = RolloutLoop(plan, plan.step("1"), {}, TaskFrame(plan))
+    assert loop.search.size == 64 + 9 * 3 * 2 and loop.max_rollouts == 50 + loop.search.size
+    drive(loop, until_search_over=True)
+    assert loop.search_over and loop.rollouts == loop.search.size and not loop.done
+    assert loop.units[0].n_samples > 0  # the winners are its hints
+    drive(loop)
+    assert loop.done and loop.new_samples >= 5
+
+
 def test_the_winners_become_hints_of_every_learned_unit():
     plan = plan_of()
     step = plan.step("1")
