@@ -18,12 +18,16 @@
 #   without it step 3's winners, 1-11 % better than the mix over three walks, made 2 of 5 test
 #   points fall: notebook section 16);
 # - step 1 learns the frontal amplitudes (frontalB) with the offsets (frontalA), as mutual
-#   learning, and searches all five wide, 200 moves (80 found no uphill gait at -0.135; the
-#   lean below is about one wide draw in fifty, on a narrow ridge: notebook section 17): a walk up a slope leans the trunk forward at the hip
+#   learning, and searches all five wide: a walk up a slope leans the trunk forward at the hip
 #   and lifts the swing foot higher. Offsets alone (hip +-40, knee and ankle +-10) found one
 #   gait in 48 that walked 100 s at -0.135 without a fall, and that once in three walks; of 48
 #   random five-parameter moves (hip +-40, knee +-25, ankle +-20, hip and knee flexion +-12 and
-#   +-20) one walked -0.135 in 3 of 3 noisy walks, 3.2-3.5 m up (notebook section 17);
+#   +-20) one walked -0.135 in 3 of 3 noisy walks, 3.2-3.5 m up, and in a run 0 of 111 wide
+#   moves did (notebook section 17): the lean is a narrow ridge. So the search's 200 moves come
+#   in 4 rounds, each at half the spread around each point's best walk so far: a fall ranks by
+#   how long the robot stayed up, and the rounds climb that towards the ridge (a probe at -0.135,
+#   24 + 16 + 16 + 16 moves: a gait walking 2 of 2 noisy walks in round 2, none in round 1;
+#   notebook section 18);
 #   CrKR++ alone, with these settings and no search, left the uphill line falling after 842
 #   rollouts (benchmarks/darwin_pilots/mujoco_crkr_alone.yaml);
 # - the search's winners are hints at cost 0.002: with lambda 150 a hint moves the mean about
@@ -95,15 +99,17 @@ primitives:
 steps:
   "1":
     # the whole frontal line, as the thesis (its -0.16 end is the grid's steepest row); 9 search
-    # points 0.045 apart (the kernel is 0.05 wide), 200 moves of the five frontal parameters
-    # (the uphill lean is about one wide draw in fifty: notebook section 17)
+    # points 0.045 apart (the kernel is 0.05 wide), 200 moves of the five frontal parameters in
+    # 4 rounds of 50, each round at half the spread around each point's best walk so far (the
+    # uphill lean is a narrow ridge, under one wide draw in fifty; the narrowing rounds climb
+    # the falls' ranking towards it: notebook section 18)
     learn: [frontalA, frontalB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: 0}
     settings:
       varianceMultiplier: 9
       samplesToStop: 100
-      search: {rollouts: 1800, states: 9, spread: {O_hPitch: 40.0, O_kPitch: 25.0, O_aPitch: 20.0,
-                                                   A_flexHip: 12.0, A_flexKnee: 20.0},
+      search: {rollouts: 1800, rounds: 4, narrowing: 0.5, states: 9,
+               spread: {O_hPitch: 40.0, O_kPitch: 25.0, O_aPitch: 20.0, A_flexHip: 12.0, A_flexKnee: 20.0},
                finalists: 3, recheck: 2, margin: 0.2, hintCost: 0.0002}
   "2":
     after: ["1"]

@@ -49,6 +49,10 @@ class SearchSettings(_Model):
                          "mean cost among them wins.")
     margin: float = Field(0.0, ge=0, lt=1, description="A move replaces the incumbent at a point only if its "
                           "mean cost is below (1 - margin) times the incumbent's (0: any lower mean).")
+    rounds: int = Field(1, ge=1, le=20, description="Rounds the first walks come in; each later round "
+                        "draws around each point's best first walk so far.")
+    narrowing: float = Field(0.5, gt=0, le=1, allow_inf_nan=False, description="Each round's spread "
+                             "relative to the round before it.")
     hintCost: float | None = Field(None, gt=0, allow_inf_nan=False, description="The cost each winner is "
                                    "trained with as a hint (default: its mean measured cost). Lower is "
                                    "trusted more: a hint moves the mean by about 1 / (1 + lambda · cost).")

@@ -13,6 +13,11 @@ training states (``search: {rollouts, states, spread, ...}``, `SearchSettings`):
 2. the incumbent and the ``finalists`` best moves of each point are walked ``recheck`` times
    more (a single noisy walk ranks a lucky knife edge first, and a move replaces the current
    mix only by beating it over as many walks);
+   with ``rounds`` above 1 the first walks come in rounds, and each later round draws its moves
+   around each point's best first walk so far, at ``narrowing`` times the previous round's
+   spread: an uphill gait is a narrow ridge that a wide draw hits about once in fifty, but a
+   fall ranks by how long the robot stayed up (``fall_penalty``), so the draws can climb
+   towards it (notebook section 18);
 3. each point's rechecked candidate with the lowest mean cost becomes a hint of every learned
    unit (a candidate walked once never wins against rechecked ones: its one walk is the lucky
    draw the rechecks guard against); with a ``margin``, a move wins only if its mean is below
@@ -52,16 +57,38 @@ class Search:
     def point(self, candidate: int) -> int:
         return candidate % len(self.points)
 
+    def round_of(self, candidate: int) -> int:
+        """The round of the first walks a candidate belongs to (0 with one round)."""
+        return min(candidate * self.settings.rounds // self.settings.rollouts, self.settings.rounds - 1)
+
+    def _round_start(self, r: int) -> int:
+        return -(-r * self.settings.rollouts // self.settings.rounds)
+
     def residuals(self, candidate: int) -> list[np.ndarray]:
         """Each learned unit's move from the current mix: move k div P (zeros, the incumbent, for
-        the first P candidates)."""
+        the first P candidates); in a later round, drawn narrower around the point's best first
+        walk of the earlier rounds (known once they are all told)."""
         move = candidate // len(self.points)
         if move == 0:
             return [np.zeros(g) for g in self.dims]
         rng = np.random.default_rng(self._seed_of(move))
+        r = self.round_of(candidate)
+        width = self.settings.narrowing ** r
         if isinstance(self._spreads, float):
-            return [rng.uniform(-self._spreads, self._spreads, g) for g in self.dims]
-        return [rng.uniform(-s, s) for s in self._spreads]
+            s = self._spreads * width
+            draw = [rng.uniform(-s, s, g) for g in self.dims]
+        else:
+            draw = [rng.uniform(-s * width, s * width) for s in self._spreads]
+        if r == 0:
+            return draw
+        return [d + c for d, c in zip(draw, self.residuals(self._best_before(self.point(candidate), r)))]
+
+    def _best_before(self, point: int, r: int) -> int:
+        """The point's candidate with the lowest first walk in the rounds before r (the
+        incumbent where none walked)."""
+        told = [(self.costs[k][0], k) for k in range(point, self._round_start(r), len(self.points))
+                if self.costs[k]]
+        return min(told)[1] if told else point
 
     def _ranked(self, point: int) -> list[tuple[float, int]]:
         """(mean cost, candidate) of the point's candidates that walked, best first."""
@@ -81,10 +108,11 @@ class Search:
 
     def schedule(self, told: int) -> list[int]:
         """The candidates of the search rollouts from the `told`-th on, as far as they are known:
-        the rechecks are known once every first walk is told."""
+        a round's first walks once the rounds before it are told, the rechecks once every first
+        walk is told."""
         first = self.settings.rollouts
         if told < first:
-            return list(range(told, first))
+            return list(range(told, min(first, self._round_start(self.round_of(told) + 1))))
         return self._finalists()[told - first:]
 
     @property

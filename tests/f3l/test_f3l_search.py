@@ -144,6 +144,41 @@ def test_a_margin_keeps_the_incumbent_unless_a_move_beats_it_by_that_fraction():
     assert 1 <= kept < len(ratios)
 
 
+def test_later_rounds_draw_narrower_around_each_points_best_first_walk():
+    """Rounds: the first walks of round r are known only once the rounds before it are told;
+    each of its moves is the same draw at every point, at narrowing^r of the spread, added to
+    that point's move with the lowest first walk so far (independently recomputed here)."""
+    text = STRUCTURE.replace("search: {rollouts: 64,", "search: {rollouts: 63, rounds: 3, narrowing: 0.25,")
+    plan = plan_of(text)
+    loop = RolloutLoop(plan, plan.step("1"), {}, TaskFrame(plan))
+    search = loop.search
+    assert [search.round_of(k) for k in (0, 20, 21, 41, 42, 62)] == [0, 0, 1, 1, 2, 2]
+    assert search.schedule(0) == list(range(21)) and search.schedule(30) == list(range(30, 42))
+    told = drive(loop, until_search_over=True)
+    first, walked = {}, 0
+    for batch, cs in told:
+        for k, c in zip(batch.search, cs):
+            first.setdefault(k, c)
+        if walked < 63:  # a batch of first walks never spans two rounds
+            assert len({search.round_of(k) for k in batch.search}) == 1
+        walked += len(batch.search)
+    plain = [np.random.default_rng(search._seed_of(k // 9)).uniform(-4.0, 4.0, 3) for k in range(63)]
+    for k in range(9, 63):
+        r, p = k * 3 // 63, k % 9
+        best = min((first[j], j) for j in range(p, 21 * r, 9))[1] if r else None
+        expected = plain[k] * 0.25 ** r + (search.residuals(best)[0] if r else 0)
+        assert np.allclose(search.residuals(k)[0], expected, rtol=0, atol=1e-12)
+        if r:  # the same draw at every point: the moves of one number differ by their centres only
+            assert np.allclose(search.residuals(k)[0] - search.residuals(best)[0], plain[k] * 0.25 ** r)
+    widths = [np.abs(np.concatenate([search.residuals(k)[0] - search.residuals(
+        min((first[j], j) for j in range(k % 9, 21 * (k * 3 // 63), 9))[1])[0] for k in range(lo, hi)])).max()
+        for lo, hi in ((21, 42), (42, 63))]
+    assert 0.5 < widths[0] <= 1.0 and 0.125 < widths[1] <= 0.25
+    # the later rounds found lower first walks than the first round at most points
+    assert sum(min(first[j] for j in range(42 + (p - 42) % 9, 63, 9)) < min(first[j] for j in range(p + 9, 21, 9))
+               for p in range(9)) >= 6
+
+
 def test_the_default_hard_stop_comes_on_top_of_the_search():
     """A search larger than 10 x samplesToStop still ends and hints its winners: the default
     maxRollouts is the sampling's (a run's step 1 once stopped at 1,000 of its 1,800 search walks
@@ -202,6 +237,9 @@ def test_a_spread_per_parameter_draws_each_parameter_within_its_own_half_width()
     ("search: {rollouts: 9, states: 3,", "search: rollouts: 9 walks only the incumbents of the 9 search points"),
     ("search: {rollouts: 64, states: 3, spread: -4.0,", "search: spread: "),
     ("search: {rollouts: 64, states: 3, margin: 1.0,", "search: margin: "),
+    ("search: {rollouts: 36, rounds: 4, states: 3,",
+     "search: rollouts: 36 in 4 rounds leaves a round without a move at each of the 9 search points"),
+    ("search: {rollouts: 64, rounds: 2, narrowing: 0, states: 3,", "search: narrowing: "),
 ])
 def test_a_search_that_cannot_be_meant_is_refused_by_validate(one_error_line, tmp_path, change, fragment):
     text = STRUCTURE.replace("search: {rollouts: 64, states: 3, spread: 4.0,", change)

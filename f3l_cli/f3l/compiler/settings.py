@@ -52,9 +52,13 @@ class StepSettingsPass:
         search = settings.search
         if search is not None and ranges:
             points = search.states ** sum(lo != hi for lo, hi in ranges)
-            if search.rollouts <= points:
-                self.p.add(self.place("search", sid), f"rollouts: {search.rollouts} walks only the incumbents of "
-                           f"the {points} search points; give more than {points}, or fewer states")
+            if search.rollouts <= search.rounds * points:
+                self.p.add(self.place("search", sid), (
+                    f"rollouts: {search.rollouts} walks only the incumbents of the {points} search points; "
+                    f"give more than {points}, or fewer states") if search.rounds == 1 else (
+                    f"rollouts: {search.rollouts} in {search.rounds} rounds leaves a round without a move at "
+                    f"each of the {points} search points; give more than {search.rounds * points}, or fewer "
+                    "states or rounds"))
         if search is not None and isinstance(search.spread, dict):
             missing, unknown = [p for p in learned if p not in search.spread], sorted(set(search.spread) - set(learned))
             if missing or unknown:
