@@ -6,6 +6,10 @@ What a wide search of the frontal offsets and amplitudes can find uphill (notebo
     python benchmarks/research/frontal_moves.py moves --s-frontal -0.135 --moves 48 --seed 7
     python benchmarks/research/frontal_moves.py moves --s-frontal -0.135 --center '{"O_hPitch": -57.3, ...}' --half 8
     python benchmarks/research/frontal_moves.py gait '{"O_hPitch": -57.3, ...}' --slopes -0.18,-0.135,0
+
+and what rounds that narrow around the best so far find (notebook section 18):
+
+    python benchmarks/research/frontal_moves.py narrow --s-frontal -0.135 --rounds 24,16,16,16 --seed 11
 """
 
 from __future__ import annotations
@@ -50,6 +54,26 @@ def moves(s_frontal: float, n: int, seed: int, center: dict, half: float | None)
     print(f"{both} of {n} moves walked at s_frontal {s_frontal} without a fall in both noisy walks")
 
 
+def narrow(s_frontal: float, sizes: list[int], seed: int, shrink: float) -> None:
+    """Rounds of moves (sizes[r] of them), round r drawn in +-HALF * shrink^r around the move with
+    the lowest mean cost so far over its two noisy walks, a fall adding 20 (the runs' ranking)."""
+    rng = np.random.default_rng(seed)
+    best = (float("inf"), {k: DEFAULTS[k] for k in HALF})
+    for r, n in enumerate(sizes):
+        w = shrink ** r
+        drawn = [{k: best[1][k] + rng.uniform(-h * w, h * w) for k, h in HALF.items()} for _ in range(n)]
+        results = walk_batch([c for m in drawn for c in walks(m, s_frontal, 0.0, (1, 2))])
+        both = 0
+        for j, m in enumerate(drawn):
+            pair = results[2 * j: 2 * j + 2]
+            both += not any(p.fell for p in pair)
+            mean = float(np.mean([p.cost + 20.0 * p.fell for p in pair]))
+            if mean < best[0]:
+                best = (mean, m)
+        print(f"round {r} (spread x {w:.3f}): {both} of {n} moves walked both; best mean {best[0]:.3f}",
+              json.dumps({k: round(v, 1) for k, v in best[1].items()}), flush=True)
+
+
 def gait(params: dict, slopes: list[float], s_lateral: float) -> None:
     results = walk_batch([c for sf in slopes for c in walks(params, sf, s_lateral, (1, 2, 3))])
     for i, sf in enumerate(slopes):
@@ -65,6 +89,11 @@ def main() -> None:
     m.add_argument("--seed", type=int, default=7)
     m.add_argument("--center", default="{}", help="JSON object: the gait the moves are drawn around")
     m.add_argument("--half", type=float, help="one half-width for all five parameters (degrees)")
+    n = sub.add_parser("narrow")
+    n.add_argument("--s-frontal", type=float, required=True)
+    n.add_argument("--rounds", default="24,16,16,16", help="moves per round, comma-separated")
+    n.add_argument("--seed", type=int, default=11)
+    n.add_argument("--shrink", type=float, default=0.5, help="each round's spread over the previous one's")
     g = sub.add_parser("gait")
     g.add_argument("params", help="JSON object of parameter targets")
     g.add_argument("--slopes", default="-0.18,-0.135,-0.09,-0.045,0,0.09,0.18")
@@ -72,6 +101,8 @@ def main() -> None:
     args = parser.parse_args()
     if args.what == "moves":
         moves(args.s_frontal, args.moves, args.seed, json.loads(args.center), args.half)
+    elif args.what == "narrow":
+        narrow(args.s_frontal, [int(x) for x in args.rounds.split(",")], args.seed, args.shrink)
     else:
         gait(json.loads(args.params), [float(x) for x in args.slopes.split(",")], args.s_lateral)
 

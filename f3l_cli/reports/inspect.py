@@ -67,6 +67,21 @@ def describe(path: str | Path) -> dict:
     return out
 
 
+def _search(step) -> dict | None:
+    """A step's search as inspect tells it: first walks, their rounds, and the rechecks at most."""
+    search = step.settings.search
+    if search is None:
+        return None
+    points = search.states ** sum(lo != hi for lo, hi in step.ranges)
+    return {"walks": search.rollouts, "rounds": search.rounds,
+            "rechecks": points * (search.finalists + 1) * search.recheck}
+
+
+def _search_line(search: dict) -> str:
+    rounds = f" in {search['rounds']} rounds" if search["rounds"] > 1 else ""
+    return f"; a search of {search['walks']} walks{rounds} and {search['rechecks']} rechecks first"
+
+
 def _plan(rd: RunDir, plan, info: RunInfo) -> dict:
     """The plan the run follows, where it was read from, and whether the structure's copy (kept
     for provenance, never read back) is as the run started."""
@@ -76,7 +91,7 @@ def _plan(rd: RunDir, plan, info: RunInfo) -> dict:
     for step in plan.learn_steps:
         mix[step.id] = {"learn": {u.primitive: u.source or "zero" for u in step.learn}, "fixed": dict(step.fixed),
                         "hints": sum(0 if u.hints is None else len(u.hints[2]) for u in step.learn),
-                        "search": step.settings.search.rollouts if step.settings.search else 0}
+                        "search": _search(step)}
     return {"read_from": PLAN_FILE if stored else "structure.yaml, recompiled (a run from before plan.json)",
             "structure_copy": rd.structure_copy(info), "task": plan.performer, "task_options": plan.task_options,
             "states": list(plan.states), "parameters": len(plan.parameters), "learn_steps": mix,
@@ -161,7 +176,7 @@ def render(info: dict) -> str:
             fixed = ", ".join(f"{p}@{v}" for p, v in unit["fixed"].items())
             lines.append("    learns " + ", ".join(f"{p} (from {v})" for p, v in unit["learn"].items())
                          + (f"; fixed {fixed}" if fixed else "") + (f"; {unit['hints']} hints" if unit["hints"] else "")
-                         + (f"; a search of {unit['search']} walks first" if unit["search"] else ""))
+                         + (_search_line(unit["search"]) if unit["search"] else ""))
         if s.get("problem"):
             lines.append(f"    {s['problem']}")
     for name, p in info["primitives"].items():
