@@ -53,6 +53,9 @@ class SearchSettings(_Model):
                         "draws around each point's best first walk so far.")
     narrowing: float = Field(0.5, gt=0, le=1, allow_inf_nan=False, description="Each round's spread "
                              "relative to the round before it.")
+    focus: float = Field(0.0, ge=0, lt=1, allow_inf_nan=False, description="The fraction of a later "
+                         "round's moves shared out in proportion to each point's best first walk's cost "
+                         "so far (the rest evenly); 0: every point the same.")
     hintCost: float | None = Field(None, gt=0, allow_inf_nan=False, description="The cost each winner is "
                                    "trained with as a hint (default: its mean measured cost). Lower is "
                                    "trusted more: a hint moves the mean by about 1 / (1 + lambda · cost).")

@@ -10,15 +10,17 @@ training states (``search: {rollouts, states, spread, ...}``, `SearchSettings`):
    candidate k walks point k mod P with move number k div P, so every move is walked across the
    step's states and neighbouring points' winners tend to be one move (the policy between them
    then blends like gaits, not unlike ones);
-2. the incumbent and the ``finalists`` best moves of each point are walked ``recheck`` times
+2. with ``rounds`` above 1 the first walks come in rounds, and each later round draws its moves
+   around each point's best first walk so far, at ``narrowing`` times the previous round's
+   spread: an uphill gait is a narrow ridge that a wide draw rarely hits, but a fall ranks by
+   how long the robot stayed up (``fall_penalty``), so the draws can climb towards it (notebook
+   section 18); with ``focus``, that fraction of a later round's moves goes to the points in
+   proportion to their best first walk's cost (the points where everything fell get most, those
+   that already walk keep the rest, shared evenly);
+3. the incumbent and the ``finalists`` best moves of each point are walked ``recheck`` times
    more (a single noisy walk ranks a lucky knife edge first, and a move replaces the current
    mix only by beating it over as many walks);
-   with ``rounds`` above 1 the first walks come in rounds, and each later round draws its moves
-   around each point's best first walk so far, at ``narrowing`` times the previous round's
-   spread: an uphill gait is a narrow ridge that a wide draw hits about once in fifty, but a
-   fall ranks by how long the robot stayed up (``fall_penalty``), so the draws can climb
-   towards it (notebook section 18);
-3. each point's rechecked candidate with the lowest mean cost becomes a hint of every learned
+4. each point's rechecked candidate with the lowest mean cost becomes a hint of every learned
    unit (a candidate walked once never wins against rechecked ones: its one walk is the lucky
    draw the rechecks guard against); with a ``margin``, a move wins only if its mean is below
    (1 − margin) × the incumbent's, so that gains within the walks' noise keep the current gait
@@ -50,12 +52,48 @@ class Search:
         #: each learned unit's half-widths, per parameter (one width for all where spread is a number)
         self._spreads: list[np.ndarray] | float = spread if not isinstance(spread, dict) else [
             np.array([spread[n] for n in names]) for names in parameters]
-        #: every candidate's walked costs (a failed walk leaves none), in candidate order
-        self.costs: list[list[float]] = [[] for _ in range(settings.rollouts)]
+        self.costs = [[] for _ in range(settings.rollouts)]
+
+    @property
+    def costs(self) -> list[list[float]]:
+        """Every candidate's walked costs (a failed walk leaves none), in candidate order."""
+        return self._costs
+
+    @costs.setter
+    def costs(self, costs: list[list[float]]) -> None:
+        self._costs = costs
+        self._plans: dict[int, list[tuple[int, int]]] = {}  # a focused round's slots, from these costs
 
     # -- the plan: which candidate each search rollout walks ------------------------------------
     def point(self, candidate: int) -> int:
-        return candidate % len(self.points)
+        return self._slot(candidate)[0]
+
+    def _slot(self, candidate: int) -> tuple[int, int]:
+        """(point, move number) of a candidate: point k mod P with move k div P, except in a
+        focused later round, whose moves are shared out by its plan (`_plan`)."""
+        r = self.round_of(candidate)
+        if r == 0 or not self.settings.focus:
+            return candidate % len(self.points), candidate // len(self.points)
+        return self._plan(r)[candidate - self._round_start(r)]
+
+    def _plan(self, r: int) -> list[tuple[int, int]]:
+        """A focused round's (point, move number) per candidate, from the first walks of the rounds
+        before it: the even share of its moves and the focused share, in proportion to each point's
+        best first walk so far (a point where none walked counts as the worst), each by largest
+        remainders; point-local move j is move number start + j at every point (one draw)."""
+        if r not in self._plans:
+            start, n, points = self._round_start(r), self._round_start(r + 1) - self._round_start(r), len(self.points)
+            best = [self._best_first(p, r) for p in range(points)]
+            known = [b for b in best if b is not None]
+            weights = [b if b is not None else max(known, default=1.0) for b in best]
+            focused = round(self.settings.focus * n)
+            counts = [e + f for e, f in zip(_shares(n - focused, [1.0] * points), _shares(focused, weights))]
+            self._plans[r] = [(p, start + j) for j in range(max(counts)) for p in range(points) if j < counts[p]]
+        return self._plans[r]
+
+    def _best_first(self, point: int, r: int) -> float | None:
+        told = [self.costs[k][0] for k in range(self._round_start(r)) if self.costs[k] and self.point(k) == point]
+        return min(told) if told else None
 
     def round_of(self, candidate: int) -> int:
         """The round of the first walks a candidate belongs to (0 with one round)."""
@@ -65,10 +103,10 @@ class Search:
         return -(-r * self.settings.rollouts // self.settings.rounds)
 
     def residuals(self, candidate: int) -> list[np.ndarray]:
-        """Each learned unit's move from the current mix: move k div P (zeros, the incumbent, for
-        the first P candidates); in a later round, drawn narrower around the point's best first
-        walk of the earlier rounds (known once they are all told)."""
-        move = candidate // len(self.points)
+        """Each learned unit's move from the current mix: its move number's draw (zeros, the
+        incumbent, for the first P candidates); in a later round, drawn narrower around the point's
+        best first walk of the earlier rounds (known once they are all told)."""
+        point, move = self._slot(candidate)
         if move == 0:
             return [np.zeros(g) for g in self.dims]
         rng = np.random.default_rng(self._seed_of(move))
@@ -81,13 +119,12 @@ class Search:
             draw = [rng.uniform(-s * width, s * width) for s in self._spreads]
         if r == 0:
             return draw
-        return [d + c for d, c in zip(draw, self.residuals(self._best_before(self.point(candidate), r)))]
+        return [d + c for d, c in zip(draw, self.residuals(self._best_before(point, r)))]
 
     def _best_before(self, point: int, r: int) -> int:
         """The point's candidate with the lowest first walk in the rounds before r (the
         incumbent where none walked)."""
-        told = [(self.costs[k][0], k) for k in range(point, self._round_start(r), len(self.points))
-                if self.costs[k]]
+        told = [(self.costs[k][0], k) for k in range(self._round_start(r)) if self.costs[k] and self.point(k) == point]
         return min(told)[1] if told else point
 
     def _ranked(self, point: int) -> list[tuple[float, int]]:
@@ -149,3 +186,13 @@ class Search:
                 cost, best = incumbent[0], p
             out.append((best, cost))
         return out
+
+
+def _shares(n: int, weights: list[float]) -> list[int]:
+    """n split in proportion to the weights by largest remainders (ties to the lower index)."""
+    total = sum(weights)
+    quotas = [n * w / total for w in weights] if total > 0 else [n / len(weights)] * len(weights)
+    counts = [int(q) for q in quotas]
+    for i in sorted(range(len(weights)), key=lambda i: (counts[i] - quotas[i], i))[: n - sum(counts)]:
+        counts[i] += 1
+    return counts

@@ -179,6 +179,43 @@ def test_later_rounds_draw_narrower_around_each_points_best_first_walk():
                for p in range(9)) >= 6
 
 
+def test_a_focused_round_gives_the_points_moves_in_proportion_to_their_best_first_walk():
+    """focus 0.6: 60 % of each later round's moves go to the points in proportion to their best
+    first walk so far, the rest evenly (shares by largest remainders, recomputed here); point-local
+    move j is one draw at every point, around each point's best, at the round's width."""
+    text = STRUCTURE.replace("search: {rollouts: 64,", "search: {rollouts: 90, rounds: 3, focus: 0.6,")
+    plan = plan_of(text)
+    loop = RolloutLoop(plan, plan.step("1"), {}, TaskFrame(plan))
+    search = loop.search
+    told = drive(loop, until_search_over=True)
+    first = {}
+    for batch, cs in told:
+        for k, c in zip(batch.search, cs):
+            first.setdefault(k, c)
+    assert sorted(first) == list(range(90)) and [search.point(k) for k in range(30)] == [k % 9 for k in range(30)]
+
+    def shares(n, w):
+        q = np.array(w, float) * n / np.sum(w)
+        c = np.floor(q).astype(int)
+        for i in sorted(range(len(w)), key=lambda i: (c[i] - q[i], i))[: n - c.sum()]:
+            c[i] += 1
+        return c
+
+    for r, (lo, hi) in enumerate(((30, 60), (60, 90)), start=1):
+        best = [min(first[k] for k in range(lo) if search.point(k) == p) for p in range(9)]
+        expected = shares(12, [1.0] * 9) + shares(18, best)  # 30 moves: 12 even, 18 focused
+        got = np.bincount([search.point(k) for k in range(lo, hi)], minlength=9)
+        assert list(got) == list(expected) and got.max() > got.min()
+        local = {}
+        for k in range(lo, hi):
+            p = search.point(k)
+            j = local.setdefault(p, 0)
+            local[p] += 1
+            centre = min((first[c], c) for c in range(lo) if search.point(c) == p)[1]
+            draw = np.random.default_rng(search._seed_of(lo + j)).uniform(-4.0 * 0.5 ** r, 4.0 * 0.5 ** r, 3)
+            assert np.allclose(search.residuals(k)[0], draw + search.residuals(centre)[0], rtol=0, atol=1e-12)
+
+
 def test_the_default_hard_stop_comes_on_top_of_the_search():
     """A search larger than 10 x samplesToStop still ends and hints its winners: the default
     maxRollouts is the sampling's (a run's step 1 once stopped at 1,000 of its 1,800 search walks
@@ -240,6 +277,8 @@ def test_a_spread_per_parameter_draws_each_parameter_within_its_own_half_width()
     ("search: {rollouts: 36, rounds: 4, states: 3,",
      "search: rollouts: 36 in 4 rounds leaves a round without a move at each of the 9 search points"),
     ("search: {rollouts: 64, rounds: 2, narrowing: 0, states: 3,", "search: narrowing: "),
+    ("search: {rollouts: 64, focus: 0.5, states: 3,", "search: focus: 0.5 shares out the moves of the rounds after"),
+    ("search: {rollouts: 64, rounds: 2, focus: 1.0, states: 3,", "search: focus: "),
 ])
 def test_a_search_that_cannot_be_meant_is_refused_by_validate(one_error_line, tmp_path, change, fragment):
     text = STRUCTURE.replace("search: {rollouts: 64, states: 3, spread: 4.0,", change)

@@ -59,6 +59,9 @@ class StepSettingsPass:
                     f"rollouts: {search.rollouts} in {search.rounds} rounds leaves a round without a move at "
                     f"each of the {points} search points; give more than {search.rounds * points}, or fewer "
                     "states or rounds"))
+        if search is not None and search.focus and search.rounds == 1:
+            self.p.add(self.place("search", sid), f"focus: {search.focus:g} shares out the moves of the rounds "
+                       "after the first, and this search has one round; give rounds: 2 or more, or leave focus out")
         if search is not None and isinstance(search.spread, dict):
             missing, unknown = [p for p in learned if p not in search.spread], sorted(set(search.spread) - set(learned))
             if missing or unknown:
