@@ -53,6 +53,9 @@ class SearchSettings(_Model):
                         "draws around each point's best first walk so far.")
     narrowing: float = Field(0.5, gt=0, le=1, allow_inf_nan=False, description="Each round's spread "
                              "relative to the round before it.")
+    restart: float = Field(0.0, ge=0, lt=1, allow_inf_nan=False, description="A point whose round did "
+                           "not lower its best first walk by this fraction draws its next round around the "
+                           "incumbent at the full spread again; 0: never.")
     focus: float = Field(0.0, ge=0, lt=1, allow_inf_nan=False, description="The fraction of a later "
                          "round's moves shared out in proportion to each point's best first walk's cost "
                          "so far (the rest evenly); 0: every point the same.")

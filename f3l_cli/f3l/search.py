@@ -14,7 +14,8 @@ training states (``search: {rollouts, states, spread, ...}``, `SearchSettings`):
    around each point's best first walk so far, at ``narrowing`` times the previous round's
    spread: an uphill gait is a narrow ridge that a wide draw rarely hits, but a fall ranks by
    how long the robot stayed up (``fall_penalty``), so the draws can climb towards it (notebook
-   section 18); with ``focus``, that fraction of a later round's moves goes to the points in
+   section 18); with ``restart``, a point whose last round did not lower its best by that
+   fraction draws wide around the incumbent again; with ``focus``, that fraction of a later round's moves goes to the points in
    proportion to their best first walk's cost (the points where everything fell get most, those
    that already walk keep the rest, shared evenly);
 3. the incumbent and the ``finalists`` best moves of each point are walked ``recheck`` times
@@ -34,6 +35,7 @@ it has seen (the candidates are drawn again from their seeds).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -62,7 +64,9 @@ class Search:
     @costs.setter
     def costs(self, costs: list[list[float]]) -> None:
         self._costs = costs
-        self._plans: dict[int, list[tuple[int, int]]] = {}  # a focused round's slots, from these costs
+        # what the first walks of earlier rounds decide, worked out once from these costs
+        self._plans: dict[int, list[tuple[int, int]]] = {}  # a focused round's slots
+        self._centres: dict[tuple[int, int], tuple[int, int]] = {}  # (point, round): centre, narrowings
 
     # -- the plan: which candidate each search rollout walks ------------------------------------
     def point(self, candidate: int) -> int:
@@ -111,15 +115,34 @@ class Search:
             return [np.zeros(g) for g in self.dims]
         rng = np.random.default_rng(self._seed_of(move))
         r = self.round_of(candidate)
-        width = self.settings.narrowing ** r
+        centre, level = self._centre(point, r)
+        width = self.settings.narrowing ** level
         if isinstance(self._spreads, float):
             s = self._spreads * width
             draw = [rng.uniform(-s, s, g) for g in self.dims]
         else:
             draw = [rng.uniform(-s * width, s * width) for s in self._spreads]
-        if r == 0:
+        if centre == point:
             return draw
-        return [d + c for d, c in zip(draw, self.residuals(self._best_before(point, r)))]
+        return [d + c for d, c in zip(draw, self.residuals(centre))]
+
+    def _centre(self, point: int, r: int) -> tuple[int, int]:
+        """The candidate a point's round r draws around, and how many times narrowed: its best
+        first walk so far, one narrowing more than the round before; but with ``restart``, where
+        the round before did not lower the point's best by that fraction (round 0: below the
+        incumbent's walk), the incumbent at the full spread again (climbing has stalled on a
+        ridge that does not lead on; fresh wide draws may find another)."""
+        if r == 0:
+            return point, 0
+        if (point, r) not in self._centres:
+            best = self._best_before(point, r)
+            self._centres[point, r] = best, self._centre(point, r - 1)[1] + 1
+            if self.settings.restart:
+                before = self._best_before(point, r - 1) if r > 1 else point
+                now, then = (self.costs[k][0] if self.costs[k] else math.inf for k in (best, before))
+                if not now < (1 - self.settings.restart) * then:
+                    self._centres[point, r] = point, 0
+        return self._centres[point, r]
 
     def _best_before(self, point: int, r: int) -> int:
         """The point's candidate with the lowest first walk in the rounds before r (the

@@ -216,6 +216,43 @@ def test_a_focused_round_gives_the_points_moves_in_proportion_to_their_best_firs
             assert np.allclose(search.residuals(k)[0], draw + search.residuals(centre)[0], rtol=0, atol=1e-12)
 
 
+def test_a_point_whose_round_did_not_lower_its_best_enough_draws_wide_around_the_incumbent_again():
+    """restart 0.05: each point's round r > 0 draws around its best first walk so far, one halving
+    narrower than its round before, unless the round before did not lower its best by 5 % (round
+    1: below the incumbent's walk); then around the incumbent, at the full spread. The rule is
+    recomputed here from the first walks and checked against every candidate's move."""
+    text = STRUCTURE.replace("search: {rollouts: 64,", "search: {rollouts: 180, rounds: 4, restart: 0.05,")
+    plan = plan_of(text)
+    loop = RolloutLoop(plan, plan.step("1"), {}, TaskFrame(plan))
+    search = loop.search
+    told = drive(loop, until_search_over=True)
+    first = {}
+    for batch, cs in told:
+        for k, c in zip(batch.search, cs):
+            first.setdefault(k, c)
+    starts = [0, 45, 90, 135, 180]
+
+    def best(p, r):  # the point's candidate with the lowest first walk in the rounds before r
+        return min((first[k], k) for k in range(p, starts[r], 9))[1]
+
+    restarted = narrowed = 0
+    for p in range(9):
+        level = 0
+        for r in (1, 2, 3):
+            before = p if r == 1 else best(p, r - 1)
+            if first[best(p, r)] < 0.95 * first[before]:
+                centre, level = best(p, r), level + 1
+                narrowed += 1
+            else:
+                centre, level = p, 0
+                restarted += 1
+            for k in range(starts[r] + (p - starts[r]) % 9, starts[r + 1], 9):
+                draw = np.random.default_rng(search._seed_of(k // 9)).uniform(-4.0 * 0.5 ** level, 4.0 * 0.5 ** level, 3)
+                expected = draw + (search.residuals(centre)[0] if centre != p else 0)
+                assert np.allclose(search.residuals(k)[0], expected, rtol=0, atol=1e-12)
+    assert restarted and narrowed  # both branches of the rule were taken
+
+
 def test_the_default_hard_stop_comes_on_top_of_the_search():
     """A search larger than 10 x samplesToStop still ends and hints its winners: the default
     maxRollouts is the sampling's (a run's step 1 once stopped at 1,000 of its 1,800 search walks
@@ -279,6 +316,7 @@ def test_a_spread_per_parameter_draws_each_parameter_within_its_own_half_width()
     ("search: {rollouts: 64, rounds: 2, narrowing: 0, states: 3,", "search: narrowing: "),
     ("search: {rollouts: 64, focus: 0.5, states: 3,", "search: focus: 0.5 shares out the moves of the rounds after"),
     ("search: {rollouts: 64, rounds: 2, focus: 1.0, states: 3,", "search: focus: "),
+    ("search: {rollouts: 64, rounds: 2, restart: -0.1, states: 3,", "search: restart: "),
 ])
 def test_a_search_that_cannot_be_meant_is_refused_by_validate(one_error_line, tmp_path, change, fragment):
     text = STRUCTURE.replace("search: {rollouts: 64, states: 3, spread: 4.0,", change)
