@@ -2,7 +2,8 @@
 
 A rollout is independent of every other given the policy, so an executor only maps
 ``(state, parameters, seed)`` to an outcome (:mod:`f3l_cli.tasks.rollout`: one rollout, with
-the task's faults turned into a failed outcome and its generator built from the seed). Results
+the task's faults turned into a failed outcome and its generator built from the seed; or a
+batch of them in one call of a task's batch entry point, each with the outcome it has alone). Results
 come back in submission order and the step trains on them in that order, which is why the worker
 count never changes a result.
 
@@ -18,7 +19,7 @@ from __future__ import annotations
 from concurrent.futures import Future
 
 from f3l_cli.tasks.registry import TaskRef
-from f3l_cli.tasks.rollout import Outcome, Seed, evaluate
+from f3l_cli.tasks.rollout import Outcome, Seed, evaluate_many
 
 EXECUTORS = ("local", "ray")
 
@@ -31,7 +32,8 @@ def finished(outcome: Outcome) -> Future:
 
 
 class SerialExecutor:
-    """Rollouts in this process, one after another (it cannot stop one that runs too long)."""
+    """Rollouts in this process, one after another or a submission as one batch when the task
+    has a batch entry point (it cannot stop one that runs too long)."""
 
     workers = 1
 
@@ -42,8 +44,7 @@ class SerialExecutor:
                timeout: float | None = None) -> list[Future]:
         if timeout is not None:
             raise ValueError("rollouts in this process cannot be stopped; use a pool for time-outs")
-        per_job: list[Seed | None] = list(seeds) if seeds is not None else [None] * len(jobs)
-        return [finished(evaluate(self.task, state, params, seed)) for (state, params), seed in zip(jobs, per_job)]
+        return [finished(outcome) for outcome in evaluate_many(self.task, jobs, seeds)]
 
     def close(self) -> None:
         pass

@@ -1,13 +1,17 @@
-"""Pools of workers: one rollout per worker at a time, time-outs and retries; the local pool.
+"""Pools of workers: one call per worker at a time, time-outs and retries; the local pool.
 
 A :class:`WorkerPool` keeps the rollouts it is given in a queue, in submission order, and hands
-each free worker one at a time; a worker is free once it has started and built its task, so a
-rollout's clock starts when a ready worker takes it. One thread
-does all the bookkeeping: it settles finished rollouts, stops those that ran past their
-time-out (recorded as failed, with the reason; the worker is replaced) and retries those whose
-worker died (twice, then the rollout is recorded as failed). Subclasses say how a rollout is
-launched, how a dead worker shows, and how a worker is stopped: the local process pool below,
-and Ray actors in :mod:`f3l_cli.execution.ray_pool`.
+each free worker one call at a time: one rollout, or, when the task has a batch entry point
+(:func:`f3l_cli.tasks.rollout.batch_entry_point`), a chunk of a submission (at most ``workers``
+contiguous chunks of it), which the worker runs as one batch. A worker is free once it has
+started and built its task, so a call's clock starts when a ready worker takes it. One thread
+does all the bookkeeping: it settles finished calls, stops those that ran past their time-out
+(the rollout time-out times the call's rollouts; each is recorded as failed, with the reason;
+the worker is replaced) and retries those whose worker died (twice, then each of its rollouts
+is recorded as failed). Subclasses say how a call is launched, how a dead worker shows, and how
+a worker is stopped: the local process pool below, and Ray actors in
+:mod:`f3l_cli.execution.ray_pool`. Futures are the rollouts', one per job in submission order,
+and a rollout's outcome is the same whichever chunk it ran in.
 """
 
 from __future__ import annotations
@@ -23,9 +27,9 @@ from dataclasses import dataclass
 from typing import Callable
 
 from f3l_cli.errors import F3lError
-from f3l_cli.execution.worker import _init_worker, _ready, _run
+from f3l_cli.execution.worker import _init_worker, _ready, _run_many
 from f3l_cli.tasks.registry import TaskRef
-from f3l_cli.tasks.rollout import Outcome, Seed
+from f3l_cli.tasks.rollout import Outcome, Seed, batch_entry_point
 
 RETRIES_AFTER_CRASH = 2
 
@@ -35,8 +39,8 @@ class PoolFailed(F3lError):
 
 
 class WorkerLost(Exception):
-    """The worker running a rollout is gone; ``ours`` when the pool stopped it on purpose (a
-    time-out of another rollout), which costs the rollout no retry."""
+    """The worker running a call is gone; ``ours`` when the pool stopped it on purpose (a
+    time-out of another call), which costs the call no retry."""
 
     def __init__(self, ours: bool, why: str = ""):
         super().__init__(why)
@@ -45,23 +49,30 @@ class WorkerLost(Exception):
 
 @dataclass(eq=False)
 class Attempt:
-    """A rollout in a pool's care, until its ``result`` future is settled."""
+    """The rollouts of one worker call (one, or a chunk), in a pool's care until their
+    ``results`` futures are settled."""
 
-    state: tuple
-    params: tuple
-    seed: Seed | None
-    timeout: float | None
-    result: Future
+    jobs: list[tuple[tuple, tuple]]  # (state, parameters) per rollout
+    seeds: list[Seed | None]
+    timeout: float | None  # the rollout time-out
+    results: list[Future]
     retries: int = RETRIES_AFTER_CRASH
     started: float = 0.0  # time.monotonic() when a worker took it
     worker: object = None  # what runs it (a process pool, an actor): the subclass's business
 
+    @property
+    def limit(self) -> float | None:
+        """How long the call may run: the rollout time-out for each of its rollouts."""
+        return None if self.timeout is None else self.timeout * len(self.jobs)
+
 
 class WorkerPool:
-    """The queue and the dispatcher thread; subclasses provide the workers."""
+    """The queue and the dispatcher thread; subclasses provide the workers. ``batches``: the
+    task has a batch entry point, so a submission goes out in chunks."""
 
-    def __init__(self, workers: int):
+    def __init__(self, workers: int, batches: bool = False):
         self.workers = workers
+        self.batches = batches
         self._cond = threading.Condition()
         self._queue: deque[Attempt] = deque()
         self._events: deque[Callable[[], None]] = deque()
@@ -78,14 +89,22 @@ class WorkerPool:
     # -- what the runner calls -----------------------------------------------------------------
     def submit(self, jobs: list[tuple[tuple, tuple]], seeds: list[Seed] | None = None,
                timeout: float | None = None) -> list[Future]:
-        seeds = seeds if seeds is not None else [None] * len(jobs)
-        attempts = [Attempt(state, params, seed, timeout, Future()) for (state, params), seed in zip(jobs, seeds)]
+        jobs = list(jobs)
+        per_job: list[Seed | None] = list(seeds) if seeds is not None else [None] * len(jobs)
+        attempts = [Attempt(jobs[a:b], per_job[a:b], timeout, [Future() for _ in range(a, b)])
+                    for a, b in self._chunks(len(jobs))]
         with self._cond:
             if self._fatal:
                 raise PoolFailed(self._fatal)
             self._queue.extend(attempts)
             self._cond.notify()
-        return [a.result for a in attempts]
+        return [f for a in attempts for f in a.results]
+
+    def _chunks(self, n: int) -> list[tuple[int, int]]:
+        """Where a submission of n rollouts splits into worker calls: at most ``workers``
+        contiguous chunks, their sizes within one, when the task batches; else one each."""
+        parts = min(self.workers, n) if self.batches else n
+        return [(n * i // parts, n * (i + 1) // parts) for i in range(parts)]
 
     def close(self) -> None:
         with self._cond:
@@ -94,7 +113,8 @@ class WorkerPool:
         if self._thread.is_alive():
             self._thread.join()
         for a in [*self._queue, *self._running]:
-            a.result.cancel()  # nobody waits for them any more
+            for f in a.results:
+                f.cancel()  # nobody waits for them any more
         self._shutdown()
 
     # -- for subclasses: callbacks (from any thread) and worker start-up ------------------------
@@ -140,15 +160,15 @@ class WorkerPool:
                                "flight were not recorded, and `f3l resume` runs them again")
                 stranded, self._running = [*self._queue, *self._running], []
                 self._queue.clear()
-            for a in stranded:  # not a failure of the task: nothing about them goes into the recording
-                if a.result.set_running_or_notify_cancel():
-                    a.result.set_exception(PoolFailed(self._fatal))
+            for f in [f for a in stranded for f in a.results]:  # not a failure of the task: not recorded
+                if f.set_running_or_notify_cancel():
+                    f.set_exception(PoolFailed(self._fatal))
 
     def _has_work(self) -> bool:
         return self._closed or bool(self._events) or (bool(self._queue) and self._free())
 
     def _until_deadline(self) -> float:
-        deadlines = [a.started + a.timeout for a in self._running if a.timeout is not None]
+        deadlines = [a.started + a.limit for a in self._running if a.limit is not None]
         return max(0.0, min(deadlines) - time.monotonic()) if deadlines else 1.0
 
     def _settle(self, attempt: Attempt, inner: Future) -> None:
@@ -156,49 +176,53 @@ class WorkerPool:
             return  # stopped for its time-out and already settled
         self._running.remove(attempt)
         try:
-            outcome = self._result(attempt, inner)
+            outcomes = self._result(attempt, inner)
         except WorkerLost as lost:
             if lost.ours or attempt.retries > 0:
                 attempt.retries -= not lost.ours
                 with self._cond:
                     self._queue.appendleft(attempt)
                 return
-            outcome = Outcome(None, f"the worker running this rollout died {RETRIES_AFTER_CRASH + 1} times"
-                              + (f"; last: {lost}" if str(lost) else ""), 0.0)
-        _resolve(attempt, outcome)
+            outcomes = [Outcome(None, f"the worker running this rollout died {RETRIES_AFTER_CRASH + 1} times"
+                                + (f"; last: {lost}" if str(lost) else ""), 0.0)] * len(attempt.jobs)
+        _resolve(attempt, outcomes)
 
     def _expire(self) -> None:
         now = time.monotonic()
-        for a in [a for a in self._running if a.timeout is not None and now - a.started > a.timeout]:
+        for a in [a for a in self._running if a.limit is not None and now - a.started > a.limit]:
             self._running.remove(a)
-            _resolve(a, Outcome(None, f"rollout exceeded rolloutTimeout={a.timeout:g} s and was stopped "
-                                "(its worker was replaced)", now - a.started))
+            n = len(a.jobs)
+            what = (f"rollout exceeded rolloutTimeout={a.timeout:g} s" if n == 1 else
+                    f"the chunk of {n} rollouts this one ran in exceeded {n} × rolloutTimeout={a.timeout:g} s")
+            _resolve(a, [Outcome(None, f"{what} and was stopped (its worker was replaced)",
+                                 (now - a.started) / n)] * n)
             self._stop(a)
 
     # -- what a subclass provides (called on the dispatcher thread) ------------------------------
     def _free(self) -> bool:
-        """Can a worker take a rollout now?"""
+        """Can a worker take a call now?"""
         raise NotImplementedError
 
     def _launch(self, attempt: Attempt) -> None:
-        """Start the rollout on a worker and arrange ``self._finished(attempt, future)``."""
+        """Start the call on a worker and arrange ``self._finished(attempt, future)``."""
         raise NotImplementedError
 
-    def _result(self, attempt: Attempt, inner: Future) -> Outcome:
-        """The finished rollout's outcome; raise WorkerLost when its worker died."""
+    def _result(self, attempt: Attempt, inner: Future) -> list[Outcome]:
+        """The finished call's outcomes, one per rollout; raise WorkerLost when its worker died."""
         raise NotImplementedError
 
     def _stop(self, attempt: Attempt) -> None:
-        """Stop the worker running a timed-out rollout and put a fresh one in its place."""
+        """Stop the worker running a timed-out call and put a fresh one in its place."""
         raise NotImplementedError
 
     def _shutdown(self) -> None:
         raise NotImplementedError
 
 
-def _resolve(attempt: Attempt, outcome: Outcome) -> None:
-    if attempt.result.set_running_or_notify_cancel():
-        attempt.result.set_result(outcome)
+def _resolve(attempt: Attempt, outcomes: list[Outcome]) -> None:
+    for result, outcome in zip(attempt.results, outcomes):
+        if result.set_running_or_notify_cancel():
+            result.set_result(outcome)
 
 
 class ProcessExecutor(WorkerPool):
@@ -209,15 +233,15 @@ class ProcessExecutor(WorkerPool):
     concurrent.futures cannot stop one call, and loses every worker when one dies; so a
     time-out kills the pool's processes, and the other rollouts that were running start again
     on the fresh pool, at no cost to their retries. Without time-outs (``prefetch``), one
-    rollout more than there are workers is handed over, so that no worker waits for the next
+    call more than there are workers is handed over, so that no worker waits for the next
     one's round trip.
     """
 
     def __init__(self, ref: TaskRef, workers: int, prefetch: bool = False):
-        super().__init__(workers)
+        task = ref.build()  # fail here, with a clear message, rather than in every worker
+        super().__init__(workers, batch_entry_point(task) is not None)
         self.ref = ref
         self._slots = workers + prefetch
-        ref.build()  # fail here, with a clear message, rather than in every worker
         self._stopped: set[ProcessPoolExecutor] = set()  # pools killed for a time-out
         self._pool = self._new_pool()
         self._start_dispatcher()
@@ -252,7 +276,7 @@ class ProcessExecutor(WorkerPool):
 
     def _launch(self, attempt: Attempt) -> None:
         try:
-            inner = self._pool.submit(_run, attempt.state, attempt.params, attempt.seed)
+            inner = self._pool.submit(_run_many, attempt.jobs, attempt.seeds)
         except (BrokenProcessPool, RuntimeError):  # it broke between two rollouts: wait for a fresh one
             self._replace()
             self._running.remove(attempt)
@@ -262,7 +286,7 @@ class ProcessExecutor(WorkerPool):
         attempt.worker = self._pool
         inner.add_done_callback(lambda f, a=attempt: self._finished(a, f))
 
-    def _result(self, attempt: Attempt, inner: Future) -> Outcome:
+    def _result(self, attempt: Attempt, inner: Future) -> list[Outcome]:
         try:
             return inner.result()
         except (BrokenProcessPool, CancelledError):
@@ -271,7 +295,7 @@ class ProcessExecutor(WorkerPool):
                 self._replace()
             raise WorkerLost(pool in self._stopped) from None
         except Exception as exc:  # a worker that cannot even build the task
-            return Outcome(None, f"worker failed: {type(exc).__name__}: {exc}"[:500], 0.0)
+            return [Outcome(None, f"worker failed: {type(exc).__name__}: {exc}"[:500], 0.0)] * len(attempt.jobs)
 
     def _stop(self, attempt: Attempt) -> None:
         pool = attempt.worker

@@ -2,9 +2,10 @@
 
 ``--executor ray`` starts a local Ray with ``--workers`` CPUs, or joins the cluster at
 ``--address`` (then ``--workers`` actors, by default one per CPU of the cluster). Actors take
-one CPU each and one rollout at a time from the pool's queue (:class:`WorkerPool`), so results
-and fingerprints are those of the local pool. An actor that dies (its process killed, its node
-lost) is replaced and its rollout retried; one that runs past a ``rolloutTimeout`` is killed
+one CPU each and one call at a time from the pool's queue (:class:`WorkerPool`: one rollout,
+or a chunk of a submission when the task has a batch entry point), so results and fingerprints
+are those of the local pool. An actor that dies (its process killed, its node
+lost) is replaced and its call retried; one that runs past its time-out is killed
 and replaced. Ray's own restarts are off: this pool decides what a lost rollout costs.
 
 Ray is an optional extra: ``pip install -e '.[ray]'``.
@@ -20,7 +21,7 @@ from concurrent.futures import Future
 from f3l_cli.errors import F3lError
 from f3l_cli.execution.pool import Attempt, WorkerLost, WorkerPool
 from f3l_cli.tasks.registry import TaskRef
-from f3l_cli.tasks.rollout import Outcome, Seed, evaluate
+from f3l_cli.tasks.rollout import Outcome, Seed, batch_entry_point, evaluate_many
 
 log = logging.getLogger(__name__)
 
@@ -29,7 +30,7 @@ LOCAL_OBJECT_STORE = 256 * 2**20  # bytes; rollouts move a few numbers
 
 
 class RolloutActor:
-    """One worker: builds the task once, then evaluates rollouts one at a time."""
+    """One worker: builds the task once, then evaluates one call's rollouts at a time."""
 
     def __init__(self, ref: TaskRef):
         self.task = ref.build()
@@ -38,8 +39,8 @@ class RolloutActor:
         """Its process id; answering at all says it has built its task."""
         return os.getpid()
 
-    def run(self, state: tuple, params: tuple, seed: Seed | None) -> Outcome:
-        return evaluate(self.task, state, params, seed)
+    def run_many(self, jobs: list[tuple[tuple, tuple]], seeds: list[Seed | None]) -> list[Outcome]:
+        return evaluate_many(self.task, jobs, seeds)
 
 
 def require_ray():
@@ -66,7 +67,7 @@ def check_address(address: str) -> None:
 class RayExecutor(WorkerPool):
     def __init__(self, ref: TaskRef, workers: int | None, address: str | None):
         self._ray = ray = require_ray()
-        ref.build()  # fail here, with a clear message, rather than in every actor
+        task = ref.build()  # fail here, with a clear message, rather than in every actor
         self._owns_ray = not ray.is_initialized()
         if self._owns_ray:
             try:
@@ -81,7 +82,7 @@ class RayExecutor(WorkerPool):
                 raise F3lError(f"cannot start or reach {where}: {_first_line(exc)}") from None
         if workers is None:
             workers = max(1, int(ray.cluster_resources().get("CPU", 1)))
-        super().__init__(workers)
+        super().__init__(workers, batch_entry_point(task) is not None)
         self.ref = ref
         self._actor_class = ray.remote(num_cpus=1, max_restarts=0)(RolloutActor)
         self._actors = [self._actor_class.remote(ref) for _ in range(workers)]
@@ -128,20 +129,21 @@ class RayExecutor(WorkerPool):
     def _launch(self, attempt: Attempt) -> None:
         actor = self._idle.pop()
         attempt.worker = actor
-        inner = actor.run.remote(attempt.state, attempt.params, attempt.seed).future()
+        inner = actor.run_many.remote(attempt.jobs, attempt.seeds).future()
         inner.add_done_callback(lambda f, a=attempt: self._finished(a, f))
 
-    def _result(self, attempt: Attempt, inner: Future) -> Outcome:
+    def _result(self, attempt: Attempt, inner: Future) -> list[Outcome]:
         actor = attempt.worker
         try:
-            outcome = inner.result()
+            outcomes = inner.result()
         except self._ray.exceptions.RayActorError as exc:
             self._replace(actor)
             raise WorkerLost(False, _first_line(exc)) from None
         except Exception as exc:  # Ray could not run the call (not the task: evaluate catches that)
-            outcome = Outcome(None, f"worker failed: {type(exc).__name__}: {_first_line(exc)}"[:500], 0.0)
+            outcomes = [Outcome(None, f"worker failed: {type(exc).__name__}: {_first_line(exc)}"[:500], 0.0)
+                        ] * len(attempt.jobs)
         self._idle.append(actor)
-        return outcome
+        return outcomes
 
     def _stop(self, attempt: Attempt) -> None:
         self._replace(attempt.worker)

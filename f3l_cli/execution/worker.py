@@ -1,7 +1,8 @@
 """The worker side of the local process pool: what each worker process runs.
 
-A worker builds its task once (``_init_worker``), answers ``_ready`` when it has, evaluates one
-rollout per ``_run`` call, and stops itself when its parent is gone. Kept apart from
+A worker builds its task once (``_init_worker``), answers ``_ready`` when it has, evaluates the
+rollouts of one ``_run_many`` call (one, or a chunk of a submission when the task has a batch
+entry point), and stops itself when its parent is gone. Kept apart from
 :mod:`f3l_cli.execution.executor` so that the pool (which hands these functions to its
 processes) does not import the module that chooses it.
 """
@@ -13,7 +14,7 @@ import signal
 import threading
 
 from f3l_cli.tasks.registry import TaskRef
-from f3l_cli.tasks.rollout import Outcome, Seed, evaluate, exit_with
+from f3l_cli.tasks.rollout import Outcome, Seed, evaluate_many, exit_with
 
 _WORKER_TASK = None
 
@@ -26,8 +27,8 @@ def _init_worker(ref: TaskRef, parent: int) -> None:
     _WORKER_TASK = ref.build()
 
 
-def _run(state, params, seed: Seed | None = None) -> Outcome:
-    return evaluate(_WORKER_TASK, state, params, seed)
+def _run_many(jobs: list[tuple[tuple, tuple]], seeds: list[Seed | None]) -> list[Outcome]:
+    return evaluate_many(_WORKER_TASK, jobs, seeds)
 
 
 def _ready() -> int:

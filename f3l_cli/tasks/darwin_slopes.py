@@ -11,6 +11,9 @@ framework hands `cost`/`summary` the rollout's generator (``rng``), from which t
 noise seed is drawn, plus the ``seed`` option as an offset (change it to re-draw all the noise
 of a run without changing anything else). Called without ``rng``, the ``seed`` option is the
 episode's noise seed itself, as `f3l walk --noise-seed` is.
+
+On MuJoCo the task has a batch entry point (`summary_many`): a worker handed several rollouts
+walks them as one batch of robots, each with the result its own episode gives.
 """
 
 from __future__ import annotations
@@ -104,7 +107,31 @@ class DarwinSlopes:
 
     def summary(self, state, params, *, rng: np.random.Generator | None = None) -> dict:
         """The rollout's cost and what explains it: the thesis' cost, the fall, the walk."""
-        result = self.rollout(state, params, rng)
+        return self._summarised(self.rollout(state, params, rng))
+
+    @property
+    def summary_many(self):
+        """The batch entry point on MuJoCo, which steps a batch's robots in lockstep; None on
+        PyBullet, which has no batched episodes, so its rollouts run one at a time."""
+        return self._walk_many if self.episode.engine == "mujoco" else None
+
+    def _walk_many(self, states, params, rngs) -> list:
+        """Each rollout's `summary`, to the bit (`sim.batch.walk_batch`), or the exception it
+        raised (a refused state, a diverged simulation) in its place."""
+        from f3l_cli.sim.batch import walk_batch
+
+        configs: list = []
+        for state, p, rng in zip(states, params, rngs):
+            try:
+                configs.append(self.config(state, p, rng))
+            except Exception as exc:  # this rollout's fault alone
+                configs.append(exc)
+        walks = iter(walk_batch([c for c in configs if isinstance(c, EpisodeConfig)]))
+        results = [c if isinstance(c, Exception) else next(walks) for c in configs]
+        return [r if isinstance(r, Exception) else self._summarised(r) for r in results]
+
+    def _summarised(self, result) -> dict:
+        """A walk's result as its rollout's summary, one rule for a walk alone and in a batch."""
         o = self.options
         return {"cost": float(result.scored(normalized=o["normalized_cost"], fall_cost=o["fall_cost"],
                                             fall_penalty=o["fall_penalty"])),

@@ -19,6 +19,11 @@ modified one); when it exists the framework calls it instead of ``cost`` and kee
 the recording and the evaluation reports. Optionally, ``reporting =``
 :class:`~f3l_cli.tasks.reporting.Reporting` names the summary fields the reports count and
 compare (the robot's falls, the thesis' cost) and the cost difference they call worse.
+Optionally, a batch entry point ``summary_many(states, params, rngs) -> list`` runs several
+rollouts in one call (one ``summary`` dict, or the exception that rollout raised, per job; each
+``rngs`` entry is that rollout's own generator, or None without a seed): the pools then hand a
+worker a chunk of a step's rollouts at a time (:mod:`f3l_cli.tasks.rollout`); each result must
+be the one ``summary`` gives for the same job, whatever the batch.
 
 Randomness. A task whose ``cost`` (or ``summary``, when it has one) accepts a keyword ``rng``
 is called with ``rng=`` a ``numpy.random.Generator`` of its own for that very rollout, built

@@ -1,4 +1,5 @@
-"""One rollout of a task, whatever runs it: the outcome, the task's generator, and the call.
+"""One rollout of a task, or a batch of them, whatever runs it: the outcome, the task's
+generator, and the call.
 
 A task that raises or returns anything but a finite number >= 0 gives a failed outcome, never an
 exception (a zero cost is a valid evaluation, though no unit can learn from it); when it raised,
@@ -12,6 +13,10 @@ execution. A task without the keyword is called as before. A task that draws fro
 global generator (``np.random.rand``) instead has its outcome flagged (``global_rng``: the
 generator moved during the call), and a run warns once: no seed of the run controls those draws,
 so the run does not repeat. Warned, not refused: a task may seed that generator itself each call.
+
+A task may also run several rollouts in one call, its batch entry point ``summary_many``
+(`evaluate_many`): the robot task on MuJoCo steps their robots in lockstep. Each rollout keeps
+its own generator and its outcome is the one `evaluate` gives it, whichever batch it ran in.
 """
 
 from __future__ import annotations
@@ -23,6 +28,7 @@ import numbers
 import os
 import time
 import traceback
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Callable, cast
 
@@ -100,26 +106,78 @@ def _global_rng_position() -> tuple:
     return state["state"]["key"].tobytes(), state["state"]["pos"], state["has_gauss"], state["gauss"]
 
 
+def batch_entry_point(task) -> Callable | None:
+    """The task's ``summary_many``, when it has one for its options (a task may set it to None:
+    the robot task on PyBullet, which has no batched episodes)."""
+    many = getattr(task, "summary_many", None)
+    return many if callable(many) else None
+
+
 def evaluate(task, state: tuple[float, ...], params: tuple[float, ...], seed: Seed | None = None) -> Outcome:
     """One rollout, with the task's faults turned into a failed outcome. A task with a
     ``summary(state, params) -> dict`` is asked that instead of ``cost``: its "cost" entry is
     the cost, the rest (JSON values) travels as ``info`` into the recording and the reports.
     With a seed, a method that takes ``rng`` gets the rollout's generator."""
+    method, takes_rng, is_summary = entry_point(task)
+
+    def call() -> list:
+        s, p = np.array(state, dtype=float), np.array(params, dtype=float)
+        return [method(s, p, rng=generator(seed)) if takes_rng and seed is not None else method(s, p)]
+
+    return _outcomes(call, 1, is_summary)[0]
+
+
+def evaluate_many(task, jobs: Sequence[tuple[tuple, tuple]], seeds: Sequence[Seed | None] | None = None
+                  ) -> list[Outcome]:
+    """The rollouts ``jobs`` (state, parameters) in their order. A task with a batch entry point
+    ``summary_many(states, params, rngs) -> list`` (one ``summary`` dict, or the exception that
+    job's rollout raised, per job) is called once for them all, each job with its own generator
+    built from its own seed as `evaluate` builds it (None without a seed), so a rollout's outcome
+    does not depend on the batch it ran in; any other task gets `evaluate` per job. A batch call
+    that raises fails every job with its traceback; each rollout's ``wall_s`` is the batch's
+    wall time over its size, and each is flagged when the batch drew from numpy's global
+    generator."""
+    per_job: list[Seed | None] = list(seeds) if seeds is not None else [None] * len(jobs)
+    many = batch_entry_point(task)
+    if many is None or not jobs:
+        return [evaluate(task, state, params, seed) for (state, params), seed in zip(jobs, per_job)]
+
+    def call() -> list:
+        answers = list(many([np.array(s, dtype=float) for s, _ in jobs], [np.array(p, dtype=float) for _, p in jobs],
+                            [None if seed is None else generator(seed) for seed in per_job]))
+        if len(answers) != len(jobs):
+            raise ValueError(f"summary_many returned {len(answers)} results for {len(jobs)} rollouts")
+        return answers
+
+    return _outcomes(call, len(jobs), True)
+
+
+def _outcomes(call: Callable[[], list], n: int, is_summary: bool) -> list[Outcome]:
+    """The outcomes of the ``n`` rollouts that one call of the task answers (``call`` returns one
+    answer per rollout: its cost, its summary, or the exception it raised)."""
     start = time.perf_counter()
-    info = None
     before = _global_rng_position()
     try:
-        s, p = np.array(state, dtype=float), np.array(params, dtype=float)
-        method, takes_rng, is_summary = entry_point(task)
-        value = method(s, p, rng=generator(seed)) if takes_rng and seed is not None else method(s, p)
-        drew = _global_rng_position() != before
-        if is_summary:
+        answers = call()
+    except Exception as exc:  # user code: every rollout of the call failed with it
+        answers = [exc] * n
+    drew = _global_rng_position() != before
+    wall = (time.perf_counter() - start) / n
+    return [_judged(answer, is_summary, wall, drew) for answer in answers]
+
+
+def _judged(value, is_summary: bool, wall: float, drew: bool) -> Outcome:
+    """One rollout's outcome from the task's answer for it."""
+    info = None
+    if is_summary and not isinstance(value, Exception):
+        try:
             info = dict(value)
             value = info.pop("cost")
-    except Exception as exc:  # user code: record it (with where it raised) and go on
-        return Outcome(None, f"task raised {type(exc).__name__}: {exc}"[:500], time.perf_counter() - start,
-                       traceback=traceback.format_exc()[-MAX_TRACEBACK:])
-    wall = time.perf_counter() - start
+        except Exception as exc:  # not a summary: the task's fault, as if it had raised
+            info, value = None, exc
+    if isinstance(value, Exception):  # user code: record it (with where it raised) and go on
+        return Outcome(None, f"task raised {type(value).__name__}: {value}"[:500], wall,
+                       traceback="".join(traceback.format_exception(value))[-MAX_TRACEBACK:])
     error = cost_error(value)
     if error:
         return Outcome(None, error, wall, info, global_rng=drew)

@@ -1,6 +1,7 @@
 """A user task for the execution tests: copied next to a structure, imported by name (by workers
 and Ray actors too)."""
 
+import os
 import time
 
 import numpy as np
@@ -28,3 +29,25 @@ class NoisyReach:
     def cost(self, state, params, *, rng):
         return self.summary(state, params, rng=rng)["cost"]
 
+
+
+class BatchedNoisyReach(NoisyReach):
+    """NoisyReach with a batch entry point, as a simulator that steps several robots at once
+    has: each job's summary from its own generator, and the size of the chunk it ran in
+    ("chunk", so tests see how the pool split a submission). ``fail_above``: a job with a larger
+    state is that job's fault alone; ``batch_fails``: the whole call raises; ``die_once``: the
+    first call ends its worker process (the file it creates says it did)."""
+
+    def __init__(self, fail_above: float | None = None, batch_fails: bool = False, die_once: str | None = None,
+                 **options):
+        super().__init__(**options)
+        self.fail_above, self.batch_fails, self.die_once = fail_above, batch_fails, die_once
+
+    def summary_many(self, states, params, rngs):
+        if self.die_once and not os.path.exists(self.die_once):
+            open(self.die_once, "w").close()
+            os._exit(1)
+        if self.batch_fails:
+            raise RuntimeError("the simulator could not start")
+        return [ValueError(f"cannot reach at s = {s[0]:.3f}") if self.fail_above is not None and s[0] > self.fail_above
+                else {**self.summary(s, p, rng=rng), "chunk": len(states)} for s, p, rng in zip(states, params, rngs)]

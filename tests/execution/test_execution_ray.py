@@ -1,5 +1,6 @@
-"""--executor ray: the local pool's fingerprints and draws, an actor killed mid-run replaced
-without changing them, rollout time-outs, and Ctrl-C as with the local pool.
+"""--executor ray: the local pool's fingerprints and draws, a batching task's chunks, an actor
+killed mid-run replaced without changing them, rollout time-outs, and Ctrl-C as with the local
+pool.
 
 `make test` installs the `ray` extra, so these run in CI; elsewhere they are skipped without Ray.
 """
@@ -61,6 +62,17 @@ def test_ray_gives_the_local_pools_fingerprints_and_draws(local_ray, tmp_path, t
     draws = {name: {k: m["info"]["draw"] for k, m in tools.rollouts(tmp_path / name).items()}
              for name in ("local", "ray")}
     assert draws["ray"] == draws["local"]
+
+
+def test_ray_hands_an_actor_a_chunk_of_a_batching_task(local_ray, tmp_path, tools):
+    structure = tools.write_structure(tmp_path / "user", samples=60)
+    structure.write_text(structure.read_text().replace("NoisyReach", "BatchedNoisyReach"))
+    _run(structure, tmp_path / "local", "local")
+    _run(structure, tmp_path / "ray", "ray")
+    assert tools.fingerprints(tmp_path / "ray") == tools.fingerprints(tmp_path / "local")
+    recorded = {name: tools.rollouts(tmp_path / name) for name in ("local", "ray")}
+    assert max(m["info"]["chunk"] for m in recorded["ray"].values()) == 2  # batchSize 4, two actors
+    assert {k: m["cost"] for k, m in recorded["ray"].items()} == {k: m["cost"] for k, m in recorded["local"].items()}
 
 
 def test_an_actor_killed_mid_run_is_replaced_and_changes_nothing(local_ray, tmp_path, tools):
