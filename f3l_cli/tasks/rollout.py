@@ -133,13 +133,13 @@ def evaluate_many(task, jobs: Sequence[tuple[tuple, tuple]], seeds: Sequence[See
     ``summary_many(states, params, rngs) -> list`` (one ``summary`` dict, or the exception that
     job's rollout raised, per job) is called once for them all, each job with its own generator
     built from its own seed as `evaluate` builds it (None without a seed), so a rollout's outcome
-    does not depend on the batch it ran in; any other task gets `evaluate` per job. A batch call
+    does not depend on the batch it ran in; any other task, and a single job, gets `evaluate`. A batch call
     that raises fails every job with its traceback; each rollout's ``wall_s`` is the batch's
     wall time over its size, and each is flagged when the batch drew from numpy's global
     generator."""
     per_job: list[Seed | None] = list(seeds) if seeds is not None else [None] * len(jobs)
     many = batch_entry_point(task)
-    if many is None or not jobs:
+    if many is None or len(jobs) < 2:  # one rollout alone runs as it always has
         return [evaluate(task, state, params, seed) for (state, params), seed in zip(jobs, per_job)]
 
     def call() -> list:
