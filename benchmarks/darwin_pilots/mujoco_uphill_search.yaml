@@ -26,8 +26,12 @@
 #   moves did (notebook section 17): the lean is a narrow ridge. So the search's 200 moves come
 #   in 4 rounds, each at half the spread around each point's best walk so far: a fall ranks by
 #   how long the robot stayed up, and the rounds climb that towards the ridge (a probe at -0.135,
-#   24 + 16 + 16 + 16 moves: a gait walking 2 of 2 noisy walks in round 2, none in round 1;
-#   notebook section 18);
+#   24 + 16 + 16 + 16 moves: a gait walking 2 of 2 noisy walks in round 2, none in round 1). In
+#   a run the rounds made the walking points walk in 33 of 33 draws, but at -0.135 and -0.18
+#   they climbed a ridge of late falls (knee 26 deg where the lean has 48) for three rounds. So
+#   a point whose round did not lower its best by 20 % draws wide again (`restart`), and three
+#   quarters of each later round's walks go where the best walk costs most (`focus`): the
+#   uphill points, where a fall costs over 20 and a walk 0.1-0.2 (notebook section 18);
 #   CrKR++ alone, with these settings and no search, left the uphill line falling after 842
 #   rollouts (benchmarks/darwin_pilots/mujoco_crkr_alone.yaml);
 # - the search's winners are hints at cost 0.002: with lambda 150 a hint moves the mean about
@@ -99,16 +103,16 @@ primitives:
 steps:
   "1":
     # the whole frontal line, as the thesis (its -0.16 end is the grid's steepest row); 9 search
-    # points 0.045 apart (the kernel is 0.05 wide), 200 moves of the five frontal parameters in
-    # 4 rounds of 50, each round at half the spread around each point's best walk so far (the
-    # uphill lean is a narrow ridge, under one wide draw in fifty; the narrowing rounds climb
-    # the falls' ranking towards it: notebook section 18)
+    # points 0.045 apart (the kernel is 0.05 wide), 1,800 first walks of the five frontal
+    # parameters in 4 rounds: each round at half the spread around each point's best walk so far,
+    # unless its last round lowered that by less than 20 % (then wide around the mix again), and
+    # three quarters of a round's walks where the best walks cost most (notebook section 18)
     learn: [frontalA, frontalB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: 0}
     settings:
       varianceMultiplier: 9
       samplesToStop: 100
-      search: {rollouts: 1800, rounds: 4, narrowing: 0.5, states: 9,
+      search: {rollouts: 1800, rounds: 4, narrowing: 0.5, restart: 0.2, focus: 0.75, states: 9,
                spread: {O_hPitch: 40.0, O_kPitch: 25.0, O_aPitch: 20.0, A_flexHip: 12.0, A_flexKnee: 20.0},
                finalists: 3, recheck: 2, margin: 0.2, hintCost: 0.0002}
   "2":
@@ -138,6 +142,9 @@ steps:
       search: {rollouts: 270, states: 9, spread: 8.0, finalists: 3, recheck: 2, margin: 0.2, hintCost: 0.002}
   "5.1":
     # 5 x 5 search points over the box, 12 moves of the five frontal parameters around the mix
+    # per point, in 2 rounds: the second narrower where the first found a better walk, wide again
+    # where it did not, three quarters of it at the points whose best walk costs most (the uphill
+    # diagonals; as step 1, notebook section 18)
     after: ["2", "4"]
     learn: [omniA, omniB]
     fixed: [frontalA, frontalB, lateralA, lateralB]
@@ -147,7 +154,8 @@ steps:
       kernelStdDev: 0.06
       samplesToStop: 150
       testStates: 4
-      search: {rollouts: 325, states: 5, spread: 8.0, finalists: 3, recheck: 2, margin: 0.2, hintCost: 0.0002}
+      search: {rollouts: 325, rounds: 2, restart: 0.2, focus: 0.75, states: 5, spread: 8.0, finalists: 3,
+               recheck: 2, margin: 0.2, hintCost: 0.0002}
   "5.2":
     after: ["5.1"]
     learn: [omniA, omniB]
