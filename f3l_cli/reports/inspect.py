@@ -46,6 +46,9 @@ def describe(path: str | Path) -> dict:
             meta = ck.meta
             entry.update(status="IN PROGRESS", checkpoint={"rollouts": meta["rollouts"], "failed": meta["failed"],
                                                            "rejected": meta["rejected"]})
+            search = meta.get("search")
+            if search is not None and not search["over"]:  # how far the search is
+                entry["checkpoint"]["searched"] = search["told"]
         if step.id in completed:
             _completed(rd, step.id, entry)
         elif rd.result_dir(step.id).exists():
@@ -80,6 +83,15 @@ def _search(step) -> dict | None:
 def _search_line(search: dict) -> str:
     rounds = f" in {search['rounds']} rounds" if search["rounds"] > 1 else ""
     return f"; a search of {search['walks']} walks{rounds} and {search['rechecks']} rechecks first"
+
+
+def _search_progress(told: int, search: dict) -> str:
+    """Where a step's search stands: its round, or its rechecks."""
+    walks, rounds = search["walks"], search["rounds"]
+    if told >= walks:
+        return f", searching: {told - walks} of at most {search['rechecks']} rechecks"
+    where = f"round {told * rounds // walks + 1} of {rounds}, " if rounds > 1 else ""
+    return f", searching: {where}{told} of {walks} first walks"
 
 
 def _plan(rd: RunDir, plan, info: RunInfo) -> dict:
@@ -170,6 +182,8 @@ def render(info: dict) -> str:
                 detail += f", test cost {s['curve'][0][1]:.4g} -> {s['curve'][-1][1]:.4g}"
         elif "checkpoint" in s:
             detail = f" checkpoint at rollout {s['checkpoint']['rollouts']}"
+            if "searched" in s["checkpoint"]:
+                detail += _search_progress(s["checkpoint"]["searched"], plan["learn_steps"][sid]["search"])
         lines.append(f"  step {sid:<6} {s['kind']:<6} {s['status']:<11}{detail}")
         unit = plan["learn_steps"].get(sid)
         if unit:

@@ -361,6 +361,9 @@ def test_a_run_killed_in_its_search_resumes_bit_identically(tmp_path):
     from f3l_cli.storage import read_npz
     _, meta = read_npz(run_dir / "steps" / "1" / "checkpoint.npz")
     assert not meta["search"]["over"] and meta["search"]["told"] > 0  # killed while searching
+    told = meta["search"]["told"]
+    shown = f"searching: {told} of 64 first walks" if told < 64 else f"searching: {told - 64} of at most 54 rechecks"
+    assert shown in f3l("inspect", run_dir).stdout  # inspect says how far the search is
     f3l("resume", run_dir)
     got, info = fingerprints(run_dir)
     assert got == expected and info["status"] == "COMPLETED"
