@@ -15,9 +15,9 @@ training states (``search: {rollouts, states, spread, ...}``, `SearchSettings`):
    spread: an uphill gait is a narrow ridge that a wide draw rarely hits, but a fall ranks by
    how long the robot stayed up (``fall_penalty``), so the draws can climb towards it (notebook
    section 18); with ``restart``, a point whose last round did not lower its best by that
-   fraction draws wide around the incumbent again; with ``focus``, that fraction of a later round's moves goes to the points in
-   proportion to their best first walk's cost (the points where everything fell get most, those
-   that already walk keep the rest, shared evenly);
+   fraction draws wide around the incumbent again; with ``focus``, that fraction of a later
+   round's moves goes to the points in proportion to their best first walk's cost (the points
+   where everything fell get most, those that already walk keep the rest, shared evenly);
 3. the incumbent and the ``finalists`` best moves of each point are walked ``recheck`` times
    more (a single noisy walk ranks a lucky knife edge first, and a move replaces the current
    mix only by beating it over as many walks);
@@ -35,7 +35,6 @@ it has seen (the candidates are drawn again from their seeds).
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 
 import numpy as np
@@ -87,7 +86,7 @@ class Search:
         remainders; point-local move j is move number start + j at every point (one draw)."""
         if r not in self._plans:
             start, n, points = self._round_start(r), self._round_start(r + 1) - self._round_start(r), len(self.points)
-            best = [self._best_first(p, r) for p in range(points)]
+            best = [self._first_walk(self._best_before(p, r)) for p in range(points)]
             known = [b for b in best if b is not None]
             weights = [b if b is not None else max(known, default=1.0) for b in best]
             focused = round(self.settings.focus * n)
@@ -95,9 +94,8 @@ class Search:
             self._plans[r] = [(p, start + j) for j in range(max(counts)) for p in range(points) if j < counts[p]]
         return self._plans[r]
 
-    def _best_first(self, point: int, r: int) -> float | None:
-        told = [self.costs[k][0] for k in range(self._round_start(r)) if self.costs[k] and self.point(k) == point]
-        return min(told) if told else None
+    def _first_walk(self, candidate: int) -> float | None:
+        return self.costs[candidate][0] if self.costs[candidate] else None
 
     def round_of(self, candidate: int) -> int:
         """The round of the first walks a candidate belongs to (0 with one round)."""
@@ -139,8 +137,8 @@ class Search:
             self._centres[point, r] = best, self._centre(point, r - 1)[1] + 1
             if self.settings.restart:
                 before = self._best_before(point, r - 1) if r > 1 else point
-                now, then = (self.costs[k][0] if self.costs[k] else math.inf for k in (best, before))
-                if not now < (1 - self.settings.restart) * then:
+                now, then = (self._first_walk(k) for k in (best, before))
+                if now is None or (then is not None and now >= (1 - self.settings.restart) * then):
                     self._centres[point, r] = point, 0
         return self._centres[point, r]
 
