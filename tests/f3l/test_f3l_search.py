@@ -314,7 +314,8 @@ def test_a_spread_per_parameter_draws_each_parameter_within_its_own_half_width()
     ("search: {rollouts: 36, rounds: 4, states: 3,",
      "search: rollouts: 36 in 4 rounds leaves a round without a move at each of the 9 search points"),
     ("search: {rollouts: 64, rounds: 2, narrowing: 0, states: 3,", "search: narrowing: "),
-    ("search: {rollouts: 64, focus: 0.5, states: 3,", "search: focus: 0.5 shares out the moves of the rounds after"),
+    ("search: {rollouts: 64, focus: 0.5, states: 3,", "search: focus: 0.5 acts on the rounds after the first"),
+    ("search: {rollouts: 64, restart: 0.2, states: 3,", "search: restart: 0.2 acts on the rounds after the first"),
     ("search: {rollouts: 64, rounds: 2, focus: 1.0, states: 3,", "search: focus: "),
     ("search: {rollouts: 64, rounds: 2, restart: -0.1, states: 3,", "search: restart: "),
 ])

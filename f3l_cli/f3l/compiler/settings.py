@@ -59,9 +59,10 @@ class StepSettingsPass:
                     f"rollouts: {search.rollouts} in {search.rounds} rounds leaves a round without a move at "
                     f"each of the {points} search points; give more than {search.rounds * points}, or fewer "
                     "states or rounds"))
-        if search is not None and search.focus and search.rounds == 1:
-            self.p.add(self.place("search", sid), f"focus: {search.focus:g} shares out the moves of the rounds "
-                       "after the first, and this search has one round; give rounds: 2 or more, or leave focus out")
+        for key in ("focus", "restart"):  # both act on the rounds after the first
+            if search is not None and getattr(search, key) and search.rounds == 1:
+                self.p.add(self.place("search", sid), f"{key}: {getattr(search, key):g} acts on the rounds after "
+                           f"the first, and this search has one round; give rounds: 2 or more, or leave {key} out")
         if search is not None and isinstance(search.spread, dict):
             missing, unknown = [p for p in learned if p not in search.spread], sorted(set(search.spread) - set(learned))
             if missing or unknown:
