@@ -144,6 +144,18 @@ def test_a_margin_keeps_the_incumbent_unless_a_move_beats_it_by_that_fraction():
     assert 1 <= kept < len(ratios)
 
 
+def searched_in_rounds(settings: str):
+    """A step's search with these settings, walked to its end on the synthetic task: the search
+    and each candidate's first walk."""
+    plan = plan_of(STRUCTURE.replace("search: {rollouts: 64,", "search: {" + settings))
+    loop = RolloutLoop(plan, plan.step("1"), {}, TaskFrame(plan))
+    first = {}
+    for batch, costs in drive(loop, until_search_over=True):
+        for k, c in zip(batch.search, costs):
+            first.setdefault(k, c)
+    return loop.search, first
+
+
 def test_later_rounds_draw_narrower_around_each_points_best_first_walk():
     """Rounds: the first walks of round r are known only once the rounds before it are told;
     each of its moves is the same draw at every point, at narrowing^r of the spread, added to
@@ -183,15 +195,7 @@ def test_a_focused_round_gives_the_points_moves_in_proportion_to_their_best_firs
     """focus 0.6: 60 % of each later round's moves go to the points in proportion to their best
     first walk so far, the rest evenly (shares by largest remainders, recomputed here); point-local
     move j is one draw at every point, around each point's best, at the round's width."""
-    text = STRUCTURE.replace("search: {rollouts: 64,", "search: {rollouts: 90, rounds: 3, focus: 0.6,")
-    plan = plan_of(text)
-    loop = RolloutLoop(plan, plan.step("1"), {}, TaskFrame(plan))
-    search = loop.search
-    told = drive(loop, until_search_over=True)
-    first = {}
-    for batch, cs in told:
-        for k, c in zip(batch.search, cs):
-            first.setdefault(k, c)
+    search, first = searched_in_rounds("rollouts: 90, rounds: 3, focus: 0.6,")
     assert sorted(first) == list(range(90)) and [search.point(k) for k in range(30)] == [k % 9 for k in range(30)]
 
     def shares(n, w):
@@ -221,15 +225,7 @@ def test_a_point_whose_round_did_not_lower_its_best_enough_draws_wide_around_the
     narrower than its round before, unless the round before did not lower its best by 5 % (round
     1: below the incumbent's walk); then around the incumbent, at the full spread. The rule is
     recomputed here from the first walks and checked against every candidate's move."""
-    text = STRUCTURE.replace("search: {rollouts: 64,", "search: {rollouts: 180, rounds: 4, restart: 0.05,")
-    plan = plan_of(text)
-    loop = RolloutLoop(plan, plan.step("1"), {}, TaskFrame(plan))
-    search = loop.search
-    told = drive(loop, until_search_over=True)
-    first = {}
-    for batch, cs in told:
-        for k, c in zip(batch.search, cs):
-            first.setdefault(k, c)
+    search, first = searched_in_rounds("rollouts: 180, rounds: 4, restart: 0.05,")
     starts = [0, 45, 90, 135, 180]
 
     def best(p, r):  # the point's candidate with the lowest first walk in the rounds before r
