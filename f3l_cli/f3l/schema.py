@@ -63,6 +63,19 @@ class SearchSettings(_Model):
                                    "trained with as a hint (default: its mean measured cost). Lower is "
                                    "trusted more: a hint moves the mean by about 1 / (1 + lambda · cost).")
 
+    def points(self, ranges) -> int:
+        """Search points over a step's ranges ((low, high) per state; a pinned state has one)."""
+        return self.states ** sum(lo != hi for lo, hi in ranges)
+
+    def rechecks(self, points: int) -> int:
+        """The most rechecks the search walks at so many points: each point's incumbent and
+        finalists, ``recheck`` times each."""
+        return points * (self.finalists + 1) * self.recheck
+
+    def round_of(self, candidate: int) -> int:
+        """The round of the first walks a candidate belongs to (0 with one round)."""
+        return min(candidate * self.rounds // self.rollouts, self.rounds - 1)
+
     @field_validator("spread")
     @classmethod
     def _positive_spreads(cls, v):

@@ -74,7 +74,7 @@ class Search:
     def _slot(self, candidate: int) -> tuple[int, int]:
         """(point, move number) of a candidate: point k mod P with move k div P, except in a
         focused later round, whose moves are shared out by its plan (`_plan`)."""
-        r = self.round_of(candidate)
+        r = self.settings.round_of(candidate)
         if r == 0 or not self.settings.focus:
             return candidate % len(self.points), candidate // len(self.points)
         return self._plan(r)[candidate - self._round_start(r)]
@@ -97,10 +97,6 @@ class Search:
     def _first_walk(self, candidate: int) -> float | None:
         return self.costs[candidate][0] if self.costs[candidate] else None
 
-    def round_of(self, candidate: int) -> int:
-        """The round of the first walks a candidate belongs to (0 with one round)."""
-        return min(candidate * self.settings.rounds // self.settings.rollouts, self.settings.rounds - 1)
-
     def _round_start(self, r: int) -> int:
         return -(-r * self.settings.rollouts // self.settings.rounds)
 
@@ -112,7 +108,7 @@ class Search:
         if move == 0:
             return [np.zeros(g) for g in self.dims]
         rng = np.random.default_rng(self._seed_of(move))
-        r = self.round_of(candidate)
+        r = self.settings.round_of(candidate)
         centre, level = self._centre(point, r)
         width = self.settings.narrowing ** level
         if isinstance(self._spreads, float):
@@ -170,14 +166,13 @@ class Search:
         walk is told."""
         first = self.settings.rollouts
         if told < first:
-            return list(range(told, min(first, self._round_start(self.round_of(told) + 1))))
+            return list(range(told, min(first, self._round_start(self.settings.round_of(told) + 1))))
         return self._finalists()[told - first:]
 
     @property
     def size(self) -> int:
         """Every rollout the search takes: its first walks and all the rechecks."""
-        s = self.settings
-        return s.rollouts + len(self.points) * (s.finalists + 1) * s.recheck
+        return self.settings.rollouts + self.settings.rechecks(len(self.points))
 
     def total(self, told: int) -> int | None:
         """How many rollouts the search takes (None until its first walks are all told)."""

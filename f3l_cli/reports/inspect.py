@@ -48,7 +48,8 @@ def describe(path: str | Path) -> dict:
                                                            "rejected": meta["rejected"]})
             search = meta.get("search")
             if search is not None and not search["over"]:  # how far the search is
-                entry["checkpoint"]["searched"] = search["told"]
+                entry["checkpoint"].update(searched=search["told"],
+                                           search_round=step.settings.search.round_of(search["told"]))
         if step.id in completed:
             _completed(rd, step.id, entry)
         elif rd.result_dir(step.id).exists():
@@ -75,9 +76,7 @@ def _search(step) -> dict | None:
     search = step.settings.search
     if search is None:
         return None
-    points = search.states ** sum(lo != hi for lo, hi in step.ranges)
-    return {"walks": search.rollouts, "rounds": search.rounds,
-            "rechecks": points * (search.finalists + 1) * search.recheck}
+    return {"walks": search.rollouts, "rounds": search.rounds, "rechecks": search.rechecks(search.points(step.ranges))}
 
 
 def _search_line(search: dict) -> str:
@@ -85,12 +84,12 @@ def _search_line(search: dict) -> str:
     return f"; a search of {search['walks']} walks{rounds} and {search['rechecks']} rechecks first"
 
 
-def _search_progress(told: int, search: dict) -> str:
+def _search_progress(checkpoint: dict, search: dict) -> str:
     """Where a step's search stands: its round, or its rechecks."""
-    walks, rounds = search["walks"], search["rounds"]
+    told, walks, rounds = checkpoint["searched"], search["walks"], search["rounds"]
     if told >= walks:
         return f", searching: {told - walks} of at most {search['rechecks']} rechecks"
-    where = f"round {told * rounds // walks + 1} of {rounds}, " if rounds > 1 else ""
+    where = f"round {checkpoint['search_round'] + 1} of {rounds}, " if rounds > 1 else ""
     return f", searching: {where}{told} of {walks} first walks"
 
 
@@ -183,7 +182,7 @@ def render(info: dict) -> str:
         elif "checkpoint" in s:
             detail = f" checkpoint at rollout {s['checkpoint']['rollouts']}"
             if "searched" in s["checkpoint"]:
-                detail += _search_progress(s["checkpoint"]["searched"], plan["learn_steps"][sid]["search"])
+                detail += _search_progress(s["checkpoint"], plan["learn_steps"][sid]["search"])
         lines.append(f"  step {sid:<6} {s['kind']:<6} {s['status']:<11}{detail}")
         unit = plan["learn_steps"].get(sid)
         if unit:

@@ -164,7 +164,7 @@ def test_later_rounds_draw_narrower_around_each_points_best_first_walk():
     plan = plan_of(text)
     loop = RolloutLoop(plan, plan.step("1"), {}, TaskFrame(plan))
     search = loop.search
-    assert [search.round_of(k) for k in (0, 20, 21, 41, 42, 62)] == [0, 0, 1, 1, 2, 2]
+    assert [search.settings.round_of(k) for k in (0, 20, 21, 41, 42, 62)] == [0, 0, 1, 1, 2, 2]
     assert search.schedule(0) == list(range(21)) and search.schedule(30) == list(range(30, 42))
     told = drive(loop, until_search_over=True)
     first, walked = {}, 0
@@ -172,7 +172,7 @@ def test_later_rounds_draw_narrower_around_each_points_best_first_walk():
         for k, c in zip(batch.search, cs):
             first.setdefault(k, c)
         if walked < 63:  # a batch of first walks never spans two rounds
-            assert len({search.round_of(k) for k in batch.search}) == 1
+            assert len({search.settings.round_of(k) for k in batch.search}) == 1
         walked += len(batch.search)
     plain = [np.random.default_rng(search._seed_of(k // 9)).uniform(-4.0, 4.0, 3) for k in range(63)]
     for k in range(9, 63):

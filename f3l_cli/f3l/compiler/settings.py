@@ -51,7 +51,7 @@ class StepSettingsPass:
         self._check_test_grid(settings.testStates, ranges, sid)
         search = settings.search
         if search is not None and ranges:
-            points = search.states ** sum(lo != hi for lo, hi in ranges)
+            points = search.points(ranges)
             if search.rollouts <= search.rounds * points:
                 self.p.add(self.place("search", sid), (
                     f"rollouts: {search.rollouts} walks only the incumbents of the {points} search points; "
