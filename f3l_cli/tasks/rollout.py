@@ -118,7 +118,10 @@ def evaluate(task, state: tuple[float, ...], params: tuple[float, ...], seed: Se
     ``summary(state, params) -> dict`` is asked that instead of ``cost``: its "cost" entry is
     the cost, the rest (JSON values) travels as ``info`` into the recording and the reports.
     With a seed, a method that takes ``rng`` gets the rollout's generator."""
-    method, takes_rng, is_summary = entry_point(task)
+    try:
+        method, takes_rng, is_summary = entry_point(task)
+    except Exception as exc:  # a task without a cost to call: its fault, a failed rollout as before
+        return _judged(exc, False, 0.0, False)
 
     def call() -> list:
         s, p = np.array(state, dtype=float), np.array(params, dtype=float)

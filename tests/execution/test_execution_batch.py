@@ -93,6 +93,15 @@ def test_a_batch_call_that_fails_fails_each_of_its_rollouts():
     assert {o.error for o in short} == {"task raised ValueError: summary_many returned 1 results for 3 rollouts"}
 
 
+def test_a_task_without_a_cost_fails_its_rollouts_rather_than_the_run():
+    class NoCost:
+        pass
+
+    for outcome in (evaluate(NoCost(), (0.0,), (0.0,)), *evaluate_many(NoCost(), REACH[:2], SEEDS[:2])):
+        assert outcome.cost is None and outcome.error == "task raised AttributeError: 'NoCost' object has no attribute 'cost'"
+        assert "entry_point" in outcome.traceback
+
+
 def test_a_chunk_has_the_time_out_of_its_rollouts_together():
     ref = TaskRef("noisy_task:BatchedNoisyReach", {"hang_above": 0.5}, (HERE,))
     jobs = [REACH[0], REACH[1], REACH[2], REACH[4]]  # the last one hangs: its chunk is the second
