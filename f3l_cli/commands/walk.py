@@ -82,8 +82,9 @@ def _parse_pivot(text: str):
 
 
 def _policy_targets(path: Path, s_frontal: float, s_lateral: float, explicit: dict[str, float], adapt: bool):
-    """The policy's parameters at the slopes (explicit --param values win), and, when adapting,
-    the function of the faced slopes the episode re-queries."""
+    """The policy's parameters at the slopes (explicit --param values win) with its task's
+    controller values, the controller values alone (what the defaults walk with), and, when
+    adapting, the function of the faced slopes the episode re-queries."""
     from f3l_cli.runs.export import open_policy
     from f3l_cli.sim.defaults import DEFAULTS
 
@@ -92,12 +93,14 @@ def _policy_targets(path: Path, s_frontal: float, s_lateral: float, explicit: di
         raise InputError(f"{path}: not a walking policy (it maps {', '.join(pol.states)} to "
                          f"{', '.join(pol.parameters)})")
     bounds = dict(zip(pol.states, pol.space))
+    # the controller values its task walked with (its `controller` option), beneath --param's
+    explicit = {**pol.task_options.get("controller", {}), **explicit}
 
     def at(sf: float, sl: float) -> dict[str, float]:
         state = {name: min(max(v, bounds[name][0]), bounds[name][1])
                  for name, v in (("s_frontal", sf), ("s_lateral", sl))}
         return {**pol.parameters_at(state), **explicit}
-    return at(s_frontal, s_lateral), (at if adapt else None)
+    return at(s_frontal, s_lateral), explicit, (at if adapt else None)
 
 
 def _policy_engine(path: Path) -> str:
@@ -265,8 +268,8 @@ def walk(
         config = replace(config, params=explicit)
     targets, adapt_fn = dict(explicit), None
     if policy is not None:
-        targets, adapt_fn = _policy_targets(policy, s_frontal, s_lateral, explicit,
-                                            adapt if adapt is not None else pivot is not None)
+        targets, explicit, adapt_fn = _policy_targets(policy, s_frontal, s_lateral, explicit,
+                                                      adapt if adapt is not None else pivot is not None)
 
     goal_fn, goal_text = None, "0"
     if heading_goal is not None:

@@ -19,6 +19,7 @@ walks them as one batch of robots, each with the result its own episode gives.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import replace
 
 import numpy as np
@@ -50,7 +51,10 @@ class DarwinSlopes:
                  solver_iterations: int = EPISODE.solver_iterations, imu_noise: float = EPISODE.noise.imu_rad,
                  fsr_noise: float = EPISODE.noise.fsr_n, servo_noise: float = EPISODE.noise.servo_rad,
                  seed: int = EPISODE.noise.seed, normalized_cost: bool = False, fall_cost: float | None = None,
-                 fall_penalty: float = 0.0, engine: str = EPISODE.engine):
+                 fall_penalty: float = 0.0, engine: str = EPISODE.engine,
+                 controller: Mapping[str, float] | None = None):
+        #: values for controller parameters the task does not learn (`DEFAULTS` for the others)
+        self.controller = _controller_values(controller)
         with named_as(OPTION_NAMES):
             #: every rollout's episode, but for its slopes, parameters and noise seed
             self.episode = replace(
@@ -74,6 +78,8 @@ class DarwinSlopes:
                             normalized_cost=bool(normalized_cost),
                             fall_cost=None if fall_cost is None else float(fall_cost),
                             fall_penalty=float(fall_penalty), engine=e.engine)
+        if self.controller:  # absent when unused, so the options of every earlier run stay as they were
+            self.options["controller"] = dict(self.controller)
 
     def config(self, state, params, rng: np.random.Generator | None = None) -> EpisodeConfig:
         """The episode for one rollout (validated): the slopes, the absolute parameters, the noise."""
@@ -86,7 +92,7 @@ class DarwinSlopes:
             raise InputError(f"params must be {len(self.parameters)} numbers, got shape {params.shape}")
         with named_as(OPTION_NAMES):
             return replace(self.episode, s_frontal=float(state[0]), s_lateral=float(state[1]),
-                           params=dict(zip(self.parameters, params.tolist())),
+                           params={**self.controller, **dict(zip(self.parameters, params.tolist()))},
                            noise=replace(self.episode.noise, seed=self.noise_seed(rng)))
 
     def noise_seed(self, rng: np.random.Generator | None = None) -> int:
@@ -138,3 +144,24 @@ class DarwinSlopes:
                 "thesis_cost": float(result.cost), "fell": result.fell, "fall_time": result.fall_time,
                 "distance_forward": result.distance_forward,
                 "final_heading_error_deg": result.final_heading_error_deg}
+
+
+def _controller_values(controller) -> dict[str, float]:
+    """The ``controller`` option checked: names of `DEFAULTS` that are not learned, finite numbers."""
+    if controller is None:
+        return {}
+    if not isinstance(controller, Mapping):
+        raise InputError(f"controller must map controller parameters to numbers, got {controller!r}")
+    learned = sorted(set(controller) & set(GAIT_PARAMETERS))
+    if learned:
+        raise InputError(f"controller: the rollouts set {', '.join(learned)} (learned parameters); the option "
+                         f"sets only the others: {', '.join(n for n in DEFAULTS if n not in GAIT_PARAMETERS)}")
+    unknown = sorted(set(controller) - set(DEFAULTS))
+    if unknown:
+        raise InputError(f"controller: unknown parameters {unknown}; known: "
+                         f"{', '.join(n for n in DEFAULTS if n not in GAIT_PARAMETERS)}")
+    bad = {n: v for n, v in controller.items()
+           if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)}
+    if bad:
+        raise InputError(f"controller: values must be finite numbers, got {bad}")
+    return {n: float(controller[n]) for n in sorted(controller)}

@@ -202,3 +202,20 @@ def test_inspect_of_a_policy_file_says_which_command_reads_it(one_error_line, tm
     line = one_error_line(f3l("inspect", path, cwd=tmp_path, check=False), "is a policy file",
                           f"`f3l policy show {path}`")
     assert "MCAP" not in line
+
+
+def test_walk_with_a_policy_uses_its_tasks_controller_values_for_it_and_the_defaults(finished, tmp_path):
+    from dataclasses import replace
+
+    work, run = finished
+    f3l("export", run, "-o", tmp_path / "p.npz", cwd=work)
+    policy = Policy.load(tmp_path / "p.npz")
+    replace(policy, task_options={"controller": {"eta_pitch": -0.2}}).save(tmp_path / "c.npz")
+    args = ("walk", "--policy", tmp_path / "c.npz", "--s-frontal", "-0.1", "--fade", "1", "--hold", "1")
+    out = json.loads(f3l(*args, "--compare", cwd=work).stdout)
+    assert out["params"]["eta_pitch"] == -0.2
+    plain = json.loads(f3l("walk", "--policy", tmp_path / "p.npz", "--s-frontal", "-0.1", "--fade", "1",
+                           "--hold", "1", "--compare", cwd=work).stdout)
+    assert "eta_pitch" not in plain["params"]
+    assert out["defaults"] != plain["defaults"]  # the defaults walked with the gain too
+    assert json.loads(f3l(*args, "--param", "eta_pitch=0.5", cwd=work).stdout)["params"]["eta_pitch"] == 0.5

@@ -69,3 +69,34 @@ def test_noise_is_seeded():
     ra, rb = a.rollout([0, 0], defaults), a.rollout([0, 0], defaults)
     np.testing.assert_array_equal(ra.track, rb.track)
     assert not np.array_equal(ra.track, b.rollout([0, 0], defaults).track)
+
+
+@pytest.mark.parametrize("controller, said", [({"O_hPitch": -30.0}, "learned parameters"), ({"eta_pich": 0.1}, "unknown"),
+                                              ({"eta_pitch": float("nan")}, "finite"), ({"eta_pitch": "x"}, "finite"),
+                                              ([0.1], "must map")])
+def test_bad_controller_values_are_refused_with_what_to_fix(controller, said):
+    with pytest.raises(InputError, match=said):
+        DarwinSlopes(controller=controller)
+
+
+def test_controller_values_reach_every_rollout_and_are_in_the_options_only_when_given():
+    assert "controller" not in DarwinSlopes().options  # the options of earlier runs, unchanged
+    task = DarwinSlopes(engine="mujoco", fade_s=2.0, hold_s=2.0, controller={"eta_pitch": -0.2})
+    assert task.options["controller"] == {"eta_pitch": -0.2}
+    assert pickle.loads(pickle.dumps(task)).options == task.options
+    defaults = np.array(list(DarwinSlopes.parameters.values()))
+    assert task.config([0.0, 0.0], defaults).params["eta_pitch"] == -0.2
+    # the walk is the episode a hand-made config with that gain walks, and not the defaults' one
+    from dataclasses import replace
+
+    from f3l_cli.sim import episode
+
+    plain = DarwinSlopes(engine="mujoco", fade_s=2.0, hold_s=2.0)
+    by_hand = replace(plain.config([-0.1, 0.0], defaults), params={**DEFAULTS, "eta_pitch": -0.2})
+    walked = task.rollout([-0.1, 0.0], defaults)
+    np.testing.assert_array_equal(walked.track, episode.walk(by_hand).track)
+    assert not np.array_equal(walked.track, plain.rollout([-0.1, 0.0], defaults).track)
+    # a batch walks each rollout with them too
+    rngs = [np.random.default_rng(1), np.random.default_rng(1)]
+    one = task.summary([-0.1, 0.0], defaults, rng=rngs[0])
+    assert task.summary_many([[-0.1, 0.0]], [defaults], [rngs[1]]) == [one]
