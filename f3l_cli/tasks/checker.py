@@ -7,7 +7,8 @@ protocol's attributes, the options, pickling (workers rebuild the task from its 
 the signature; ``f3l run`` runs them before it starts. The others call the task with its
 default parameters on a few states across its ``state_space``: the cost is a finite number
 > 0, the same rng seed gives the same cost (and, for a task that takes none, the same call
-gives the same cost), and how long one rollout takes. Those calls run in a child process, as a
+gives the same cost), for a task with a batch entry point (`summary_many`) the same cost for
+each state in one batch as alone, and how long one rollout takes. Those calls run in a child process, as a
 worker's would, each within a time limit: a task that ends its process (``os._exit``, a crash)
 or hangs fails the check that called it instead of taking the checker with it.
 """
@@ -29,7 +30,7 @@ import numpy as np
 from f3l_cli.errors import TaskError
 from f3l_cli.tasks.protocol import build_task
 from f3l_cli.tasks.registry import TaskRef, add_search_path, task_class
-from f3l_cli.tasks.rollout import cost_error, entry_point, exit_with, generator
+from f3l_cli.tasks.rollout import batch_entry_point, cost_error, entry_point, evaluate_many, exit_with, generator
 
 CHECK_SEED = 12345  # root of the generators the checks hand the task
 CALL_TIMEOUT = 120.0  # seconds one call may take by default (a full darwin_slopes episode takes ~25 s)
@@ -77,7 +78,7 @@ def run_checks(performer: str, options: dict, search_path: tuple[str, ...] = (),
     yield Check("rng", True, f"{name} takes rng: each rollout gets its own generator" if takes_rng else
                 f"{name} takes no rng: it must give the same cost for the same call")
     if call:
-        yield from _calls(ref, cls, takes_rng, timeout)
+        yield from _calls(ref, cls, takes_rng, timeout, batched=batch_entry_point(task) is not None)
 
 
 def _pickling(ref: TaskRef, task) -> Check:
@@ -99,14 +100,15 @@ def probe_states(space: dict) -> np.ndarray:
     return np.array([(low + high) / 2, low, high, low + skew * (high - low)])
 
 
-def _calls(ref: TaskRef, cls: type, takes_rng: bool, timeout: float) -> list[Check]:
+def _calls(ref: TaskRef, cls: type, takes_rng: bool, timeout: float, batched: bool = False) -> list[Check]:
     params = np.array(list(cls.parameters.values()), dtype=float)
     states = probe_states(cls.state_space)
+    seeds = [(CHECK_SEED, k) if takes_rng else None for k in range(len(states))]
     values, problems, seconds = [], [], []
     child = _Child(ref)
     try:
-        for k, state in enumerate(states):
-            value, problem, wall = child.call(state, params, (CHECK_SEED, k) if takes_rng else None, timeout)
+        for state, seed in zip(states, seeds):
+            value, problem, wall = child.call(state, params, seed, timeout)
             values.append(value)
             seconds.append(wall)
             if problem:
@@ -116,8 +118,10 @@ def _calls(ref: TaskRef, cls: type, takes_rng: bool, timeout: float) -> list[Che
         if problems:
             return [Check("cost", False, "; ".join(problems)),
                     Check("reproducible", None, "not checked: the cost check failed"),
+                    *([Check("batch", None, "not checked: the cost check failed")] if batched else []),
                     Check("time", None, "not measured: the cost check failed")]
-        again, problem, wall = child.call(states[0], params, (CHECK_SEED, 0) if takes_rng else None, timeout)
+        again, problem, wall = child.call(states[0], params, seeds[0], timeout)
+        batch = _batch_check(child, states, params, seeds, values, timeout) if batched else None
     finally:
         child.close()
     checks = [Check("cost", True, f"finite and > 0 at {len(states)} states with the default parameters "
@@ -134,9 +138,28 @@ def _calls(ref: TaskRef, cls: type, takes_rng: bool, timeout: float) -> list[Che
     else:
         checks.append(Check("reproducible", True, "the same rng seed gave the same cost" if takes_rng else
                             "the same call gave the same cost"))
+    if batch is not None:
+        checks.append(batch)
     checks.append(Check("time", True, f"{1000 * float(np.mean(seconds)):.3g} ms per rollout "
                         f"(mean of {len(seconds)} calls)"))
     return checks
+
+
+def _batch_check(child: "_Child", states, params, seeds, alone: list, timeout: float) -> Check:
+    """The probe states as one batch (`summary_many`, as a worker handed them would call it):
+    each rollout must cost what it cost alone with the same seed."""
+    costs, problem = child.batch(states, params, seeds, timeout * len(states))
+    if problem:
+        return Check("batch", False, f"the batch of {len(states)} probe states: {problem}")
+    for state, one, many in zip(states, alone, costs):
+        if isinstance(many, str):
+            return Check("batch", False, f"at state {_fmt(state)} the rollout alone cost {one!r}, in the batch it "
+                         f"failed: {many}")
+        if many != one:
+            return Check("batch", False, (
+                f"at state {_fmt(state)} the rollout alone cost {one!r}, in a batch {many!r}: summary_many must give "
+                "each rollout the summary it has alone (its own generator; nothing shared between the batch's rollouts)"))
+    return Check("batch", True, f"summary_many gave each of {len(states)} rollouts the cost it has alone")
 
 
 class _Child:
@@ -154,18 +177,28 @@ class _Child:
 
     def call(self, state, params, seed, timeout: float) -> tuple[float | None, str | None, float]:
         start = time.perf_counter()
+        answer = self._ask(("one", state, params, seed), timeout)
+        return answer if isinstance(answer, tuple) else (None, answer, time.perf_counter() - start)
+
+    def batch(self, states, params, seeds, timeout: float) -> tuple[list, str | None]:
+        """Each rollout's cost in one batch (or the error it failed with), and a problem of the call."""
+        answer = self._ask(("batch", states, params, seeds), timeout)
+        return (answer, None) if isinstance(answer, list) else ([], answer)
+
+    def _ask(self, message, timeout: float):
+        """The child's answer, or what stopped it as a problem (str)."""
         try:
-            self.conn.send((state, params, seed))
+            self.conn.send(message)
             if not self.conn.poll(timeout):
                 self.close()
-                return None, f"no cost after {timeout:g} s (the time limit, --timeout); the call was stopped", timeout
+                return f"no cost after {timeout:g} s (the time limit, --timeout); the call was stopped"
             return self.conn.recv()
         except (EOFError, OSError):  # the other end is gone: the process ended
             self.process.join(5)  # its exit status, not the kill's
             self.close()
             code = self.process.exitcode
             how = f"signal {signal.Signals(-code).name}" if code is not None and code < 0 else f"exit status {code}"
-            return None, f"the task ended its process ({how}) instead of returning", time.perf_counter() - start
+            return f"the task ended its process ({how}) instead of returning"
 
     def close(self) -> None:
         self.gone = True
@@ -181,10 +214,14 @@ def _serve(ref: TaskRef, conn, parent: int) -> None:
     task = ref.build()
     while True:
         try:
-            state, params, seed = conn.recv()
+            kind, state, params, seed = conn.recv()
         except EOFError:
             return
-        conn.send(_call(task, state, params, seed))
+        if kind == "batch":  # states and seeds, one of each per rollout
+            jobs = [(tuple(s), tuple(params)) for s in state]
+            conn.send([o.error if o.cost is None else o.cost for o in evaluate_many(task, jobs, seed)])
+        else:
+            conn.send(_call(task, state, params, seed))
 
 
 def _call(task, state, params, seed) -> tuple[float | None, str | None, float]:

@@ -66,6 +66,15 @@ TASKS = textwrap.dedent('''
         def cost(self, state, params, *, rng):
             time.sleep(3600)
 
+    class Batched(Good):
+        def summary_many(self, states, params, rngs):
+            return [{"cost": self.cost(s, p, rng=r)} for s, p, r in zip(states, params, rngs)]
+
+    class BatchSharesOneStream(Good):
+        def summary_many(self, states, params, rngs):
+            rng = rngs[0]   # one generator for the whole batch: each rollout's noise depends on the batch
+            return [{"cost": self.cost(s, p, rng=rng)} for s, p in zip(states, params)]
+
     class NoCost:
         state_space = {"s": (-1.0, 1.0)}
         parameters = {"a": 0.5}
@@ -89,6 +98,9 @@ def test_a_good_task_passes_every_check(folder):
         checks = check_task(f"mytasks:{name}", {}, (str(folder),))
         assert [c.name for c in checks] == ["protocol", "options", "picklable", "rng", "cost", "reproducible", "time"]
         assert all(c.ok for c in checks), [c.line() for c in checks]
+    batched = check_task("mytasks:Batched", {}, (str(folder),))  # a batch entry point adds its check
+    assert [c.name for c in batched][5:] == ["reproducible", "batch", "time"]
+    assert all(c.ok for c in batched), [c.line() for c in batched]
 
 
 @pytest.mark.parametrize("name,check,why", [
@@ -99,12 +111,16 @@ def test_a_good_task_passes_every_check(folder):
     ("IgnoresItsRng", "reproducible", "the same rng seed gave"),
     ("UnseededNoise", "reproducible", "accept a keyword rng"),
     ("Unpicklable", "picklable", "cannot be pickled"),
+    ("BatchSharesOneStream", "batch", "at state (-1, 0) the rollout alone cost"),
     ("NoCost", "protocol", "needs a method cost"),
     ("EndsItsProcess", "cost", "at state (0, 1): the task ended its process (exit status 3)"),
     ("Hangs", "cost", "at state (0, 1): no cost after 1 s (the time limit, --timeout)"),
 ])
 def test_each_kind_of_bad_task_fails_the_check_that_says_why(folder, name, check, why):
-    failed = {c.name: c.detail for c in check_task(f"mytasks:{name}", {}, (str(folder),), timeout=1) if c.ok is False}
+    # a short limit only where a call hangs: it counts the child's start too, which a loaded machine slows
+    limit = 1 if name == "Hangs" else 120
+    failed = {c.name: c.detail for c in check_task(f"mytasks:{name}", {}, (str(folder),), timeout=limit)
+              if c.ok is False}
     assert list(failed) == [check] and why in failed[check]
 
 
