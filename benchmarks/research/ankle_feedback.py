@@ -7,15 +7,16 @@ section 19). MuJoCo unless told; the defaults' gait.
     python benchmarks/research/ankle_feedback.py uphill --gains 1 --slopes=0,-0.04,-0.08 --kv 15,30,60,150
     python benchmarks/research/ankle_feedback.py uphill --gains 1 --slopes=0,-0.04,-0.08,-0.135 --cone elliptic --impratio 10
     python benchmarks/research/ankle_feedback.py sweep --gains 1,-3,-5,-8 --seeds 11,12,13
-    python benchmarks/research/ankle_feedback.py basin --gains 1,-3,-5 --s-frontal=-0.135 --seed 21
+    python benchmarks/research/ankle_feedback.py basin --gains 1,-3,-5 --s-frontal=-0.135 --seed 21 --noise 0.0087
 
 `balance`: 20 s on flat ground from the start, no noise: the mean Σ front − Σ back pad force and
 (MuJoCo) the whole robot's centre of mass ahead of the pads' centre, over the last 18 s.
 `uphill`: 20 s walks with the slope there from the start, no noise (`--kv`: the velocity servo's
 gain; `--cone`, `--impratio`: MuJoCo's friction cone), to rule out the servo and the friction.
-`sweep`: the thesis' 67 + 33 s episode with 0.5° of servo and IMU noise at 16 of the structures'
-training states (step 1's line, step 3's line, diagonals of step 5.1's box; none a grid cell but
-the two axes), one walk per noise seed: falls, and each walk's fall time and thesis cost.
+`sweep`: the thesis' 67 + 33 s episode with --noise rad of servo and IMU noise (default 0.5°) at
+16 of the structures' training states (step 1's line, step 3's line, diagonals of step 5.1's
+box; none a grid cell but the two axes), one walk per noise seed: falls, and each walk's fall
+time and thesis cost.
 `basin`: section 17's uphill lean and --moves random moves within ±--half° of it (the five frontal
 parameters), one noisy walk each of the thesis' episode (noise seed 100 + the move's number,
 the lean's 100): how many walk, at each gain.
@@ -24,6 +25,7 @@ the lean's 100): how many walk, at each gain.
 from __future__ import annotations
 
 import argparse
+import math
 from dataclasses import replace
 
 import numpy as np
@@ -34,7 +36,7 @@ from f3l_cli.sim.episode import Episode
 from f3l_cli.sim.episode_config import EpisodeConfig, Noise
 from f3l_cli.sim.model import PAD_ORDER
 
-NOISE = 0.0087  # 0.5° on each servo target and on the IMU heading
+NOISE = math.radians(0.5)  # on each servo target and on the IMU heading (the structures round it to 0.0087)
 TRAINING_STATES = [(-0.045, 0), (-0.09, 0), (-0.135, 0), (-0.18, 0), (0.045, 0), (0.09, 0), (0.135, 0), (0.18, 0),
                    (0, 0.09), (0, -0.09), (0, 0.18), (0, -0.18), (-0.09, 0.09), (0.09, -0.09), (-0.135, 0.135),
                    (0.135, 0.135)]
@@ -90,8 +92,8 @@ def sweep(args) -> None:
     seeds = [int(s) for s in args.seeds.split(",")]
     for gain in floats(args.gains):
         base = EpisodeConfig(params=gained(gain), engine="mujoco")
-        configs = [replace(base, s_frontal=sf, s_lateral=sl, noise=Noise(imu_rad=NOISE, servo_rad=NOISE, seed=seed))
-                   for sf, sl in TRAINING_STATES for seed in seeds]
+        noise = [Noise(imu_rad=args.noise, servo_rad=args.noise, seed=seed) for seed in seeds]
+        configs = [replace(base, s_frontal=sf, s_lateral=sl, noise=n) for sf, sl in TRAINING_STATES for n in noise]
         results = walk_batch(configs)
         print(f"gain {gain:g} (eta_pitch {DEFAULTS['eta_pitch'] * gain:g}): "
               f"{sum(r.fell for r in results)} of {len(results)} walks fell", flush=True)
@@ -110,7 +112,7 @@ def basin(args) -> None:
                             for _ in range(args.moves)]
     for gain in floats(args.gains):
         configs = [EpisodeConfig(s_frontal=args.s_frontal, params={**gained(gain), **move}, engine="mujoco",
-                                 noise=Noise(imu_rad=NOISE, servo_rad=NOISE, seed=100 + i))
+                                 noise=Noise(imu_rad=args.noise, servo_rad=args.noise, seed=100 + i))
                    for i, move in enumerate(moves)]
         results = walk_batch(configs)
         lean = results[0]
@@ -134,12 +136,14 @@ def main() -> None:
     s = sub.add_parser("sweep")
     s.add_argument("--gains", default="1,-3,-5,-8")
     s.add_argument("--seeds", default="11,12,13")
+    s.add_argument("--noise", type=float, default=NOISE)
     n = sub.add_parser("basin")
     n.add_argument("--gains", default="1,-3,-5")
     n.add_argument("--s-frontal", type=float, default=-0.135)
     n.add_argument("--moves", type=int, default=24)
     n.add_argument("--half", type=float, default=8.0)
     n.add_argument("--seed", type=int, default=21)
+    n.add_argument("--noise", type=float, default=NOISE)
     args = ap.parse_args()
     {"balance": balance, "uphill": uphill, "sweep": sweep, "basin": basin}[args.what](args)
 
