@@ -1,7 +1,9 @@
 """What a run's searches walked: per step and search point, the walks, how many did not fall,
-the lowest and the median cost, and the latest fall (from the run's recording).
+the lowest and the median cost, and the latest fall (from the run's recording); with
+``--rounds STEP R N`` (the step's `search` has R rounds of N first walks in all), per point and
+round of that step's first walks: walks without a fall of walks, and the lowest cost.
 
-Usage: python benchmarks/research/search_walks.py RUN_DIR
+Usage: python benchmarks/research/search_walks.py RUN_DIR [--rounds STEP R N]
 """
 
 from __future__ import annotations
@@ -13,6 +15,23 @@ from pathlib import Path
 import numpy as np
 
 from f3l_cli.recording.mcap_io import read_messages
+
+
+def by_round(run: Path, step: str, rounds: int, first: int) -> int:
+    """Each search point's first walks, round by round (`SearchSettings.round_of`'s rule)."""
+    walks: dict[tuple, list[tuple[float, bool]]] = defaultdict(list)
+    for _, _, m in read_messages(run / "recording.mcap", ["/f3l/rollout"]):
+        if m["step"] == step and m["status"] == "searched" and m["cost"] is not None and m["index"] < first:
+            point = tuple(round(v, 3) for v in m["state"].values())
+            walks[(point, min(m["index"] * rounds // first, rounds - 1))].append(
+                (m["cost"], bool((m["info"] or {}).get("fell"))))
+    print("| search point | " + " | ".join(f"round {r}" for r in range(rounds)) + " |")
+    print("|---|" + "---|" * rounds)
+    for point in sorted({p for p, _ in walks}):
+        cells = [walks.get((point, r), []) for r in range(rounds)]
+        print(f"| {point} | " + " | ".join(
+            f"{sum(not f for _, f in w)}/{len(w)}, best {min(c for c, _ in w):.3g}" if w else "" for w in cells) + " |")
+    return 0
 
 
 def main(run: Path) -> int:
@@ -34,6 +53,8 @@ def main(run: Path) -> int:
 
 
 if __name__ == "__main__":
+    if len(sys.argv) == 6 and sys.argv[2] == "--rounds":
+        raise SystemExit(by_round(Path(sys.argv[1]), sys.argv[3], int(sys.argv[4]), int(sys.argv[5])))
     if len(sys.argv) != 2:
         sys.exit(__doc__.strip().splitlines()[-1])
     raise SystemExit(main(Path(sys.argv[1])))
