@@ -53,7 +53,8 @@ class DarwinSlopes:
                  seed: int = EPISODE.noise.seed, normalized_cost: bool = False, fall_cost: float | None = None,
                  fall_penalty: float = 0.0, engine: str = EPISODE.engine,
                  controller: Mapping[str, float] | None = None):
-        #: values for controller parameters the task does not learn (`DEFAULTS` for the others)
+        #: targets for controller parameters the task does not learn (`DEFAULTS` for the others); the
+        #: episode fades them in from `DEFAULTS` over ``fade_s`` with the slope, as the learned ones
         self.controller = _controller_values(controller)
         with named_as(OPTION_NAMES):
             #: every rollout's episode, but for its slopes, parameters and noise seed
