@@ -1,9 +1,9 @@
 """What a run's searches walked: per step and search point, the walks, how many did not fall,
 the lowest and the median cost, and the latest fall (from the run's recording); with
-``--rounds STEP R N`` (the step's `search` has R rounds of N first walks in all), per point and
-round of that step's first walks: walks without a fall of walks, and the lowest cost.
+``--rounds STEP``, per point and round of that step's first walks (the rounds of its `search`
+in the run's plan): walks without a fall of walks, and the lowest cost.
 
-Usage: python benchmarks/research/search_walks.py RUN_DIR [--rounds STEP R N]
+Usage: python benchmarks/research/search_walks.py RUN_DIR [--rounds STEP]
 """
 
 from __future__ import annotations
@@ -17,14 +17,18 @@ import numpy as np
 from f3l_cli.recording.mcap_io import read_messages
 
 
-def by_round(run: Path, step: str, rounds: int, first: int) -> int:
-    """Each search point's first walks, round by round (`SearchSettings.round_of`'s rule)."""
+def by_round(run: Path, step: str) -> int:
+    """Each search point's first walks, round by round (the step's `SearchSettings.round_of`)."""
+    from f3l_cli.runs.rundir import RunDir
+    from f3l_cli.runs.session import load_plan
+
+    search = load_plan(RunDir.open(run, lock=False)).step(step).settings.search
+    rounds = search.rounds
     walks: dict[tuple, list[tuple[float, bool]]] = defaultdict(list)
     for _, _, m in read_messages(run / "recording.mcap", ["/f3l/rollout"]):
-        if m["step"] == step and m["status"] == "searched" and m["cost"] is not None and m["index"] < first:
+        if m["step"] == step and m["status"] == "searched" and m["cost"] is not None and m["index"] < search.rollouts:
             point = tuple(round(v, 3) for v in m["state"].values())
-            walks[(point, min(m["index"] * rounds // first, rounds - 1))].append(
-                (m["cost"], bool((m["info"] or {}).get("fell"))))
+            walks[(point, search.round_of(m["index"]))].append((m["cost"], bool((m["info"] or {}).get("fell"))))
     print("| search point | " + " | ".join(f"round {r}" for r in range(rounds)) + " |")
     print("|---|" + "---|" * rounds)
     for point in sorted({p for p, _ in walks}):
@@ -53,8 +57,8 @@ def main(run: Path) -> int:
 
 
 if __name__ == "__main__":
-    if len(sys.argv) == 6 and sys.argv[2] == "--rounds":
-        raise SystemExit(by_round(Path(sys.argv[1]), sys.argv[3], int(sys.argv[4]), int(sys.argv[5])))
+    if len(sys.argv) == 4 and sys.argv[2] == "--rounds":
+        raise SystemExit(by_round(Path(sys.argv[1]), sys.argv[3]))
     if len(sys.argv) != 2:
         sys.exit(__doc__.strip().splitlines()[-1])
     raise SystemExit(main(Path(sys.argv[1])))

@@ -153,14 +153,14 @@ def _controller_values(controller) -> dict[str, float]:
         return {}
     if not isinstance(controller, Mapping):
         raise InputError(f"controller must map controller parameters to numbers, got {controller!r}")
+    settable = ", ".join(n for n in DEFAULTS if n not in GAIT_PARAMETERS)
     learned = sorted(set(controller) & set(GAIT_PARAMETERS))
     if learned:
         raise InputError(f"controller: the rollouts set {', '.join(learned)} (learned parameters); the option "
-                         f"sets only the others: {', '.join(n for n in DEFAULTS if n not in GAIT_PARAMETERS)}")
+                         f"sets only the others: {settable}")
     unknown = sorted(set(controller) - set(DEFAULTS))
     if unknown:
-        raise InputError(f"controller: unknown parameters {unknown}; known: "
-                         f"{', '.join(n for n in DEFAULTS if n not in GAIT_PARAMETERS)}")
+        raise InputError(f"controller: unknown parameters {unknown}; known: {settable}")
     bad = {n: v for n, v in controller.items()
            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)}
     if bad:
