@@ -76,6 +76,10 @@ class SearchSettings(_Model):
         """The round of the first walks a candidate belongs to (0 with one round)."""
         return min(candidate * self.rounds // self.rollouts, self.rounds - 1)
 
+    def round_start(self, r: int) -> int:
+        """The first candidate of round r (`rollouts` for the round after the last)."""
+        return -(-r * self.rollouts // self.rounds)
+
     @field_validator("spread")
     @classmethod
     def _positive_spreads(cls, v):

@@ -77,7 +77,7 @@ class Search:
         r = self.settings.round_of(candidate)
         if r == 0 or not self.settings.focus:
             return candidate % len(self.points), candidate // len(self.points)
-        return self._plan(r)[candidate - self._round_start(r)]
+        return self._plan(r)[candidate - self.settings.round_start(r)]
 
     def _plan(self, r: int) -> list[tuple[int, int]]:
         """A focused round's (point, move number) per candidate, from the first walks of the rounds
@@ -85,7 +85,8 @@ class Search:
         best first walk so far (a point where none walked counts as the worst), each by largest
         remainders; point-local move j is move number start + j at every point (one draw)."""
         if r not in self._plans:
-            start, n, points = self._round_start(r), self._round_start(r + 1) - self._round_start(r), len(self.points)
+            start, points = self.settings.round_start(r), len(self.points)
+            n = self.settings.round_start(r + 1) - start
             best = [self._first_walk(self._best_before(p, r)) for p in range(points)]
             known = [b for b in best if b is not None]
             weights = [b if b is not None else max(known, default=1.0) for b in best]
@@ -96,9 +97,6 @@ class Search:
 
     def _first_walk(self, candidate: int) -> float | None:
         return self.costs[candidate][0] if self.costs[candidate] else None
-
-    def _round_start(self, r: int) -> int:
-        return -(-r * self.settings.rollouts // self.settings.rounds)
 
     def residuals(self, candidate: int) -> list[np.ndarray]:
         """Each learned unit's move from the current mix: its move number's draw (zeros, the
@@ -141,7 +139,7 @@ class Search:
     def _best_before(self, point: int, r: int) -> int:
         """The point's candidate with the lowest first walk in the rounds before r (the
         incumbent where none walked)."""
-        told = [(self.costs[k][0], k) for k in range(self._round_start(r)) if self.costs[k] and self.point(k) == point]
+        told = [(self.costs[k][0], k) for k in range(self.settings.round_start(r)) if self.costs[k] and self.point(k) == point]
         return min(told)[1] if told else point
 
     def _ranked(self, point: int) -> list[tuple[float, int]]:
@@ -166,7 +164,7 @@ class Search:
         walk is told."""
         first = self.settings.rollouts
         if told < first:
-            return list(range(told, min(first, self._round_start(self.settings.round_of(told) + 1))))
+            return list(range(told, min(first, self.settings.round_start(self.settings.round_of(told) + 1))))
         return self._finalists()[told - first:]
 
     @property
