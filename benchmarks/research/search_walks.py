@@ -39,11 +39,19 @@ def by_round(run: Path, step: str) -> int:
 
 
 def main(run: Path) -> int:
+    from f3l_cli.f3l.step import test_grid
+    from f3l_cli.runs.rundir import RunDir
+    from f3l_cli.runs.session import load_plan
+
+    plan = load_plan(RunDir.open(run, lock=False))
     walks: dict[tuple, list[tuple[float, bool, float | None]]] = defaultdict(list)
     for _, _, m in read_messages(run / "recording.mcap", ["/f3l/rollout"]):
         if m["status"] == "searched" and m["cost"] is not None:
             info = m["info"] or {}
-            point = tuple(round(v, 3) for v in m["state"].values())
+            step = plan.step(m["step"])
+            points = test_grid(plan, step, step.settings.search.states)
+            state = np.array(list(m["state"].values()))  # a recheck with recheckWithin: near its point
+            point = tuple(round(float(v), 3) for v in points[np.argmin(np.abs(points - state).sum(axis=1))])
             walks[(m["step"], point)].append((m["cost"], bool(info.get("fell")), info.get("fall_time")))
     print("| step | search point | walks | without a fall | lowest cost | median cost | latest fall (s) |")
     print("|---|---|---|---|---|---|---|")

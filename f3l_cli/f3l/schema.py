@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from typing import Annotated, Any, Literal, Union
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, field_validator
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
 from f3l_cli.crkr.learners import PEERS
@@ -59,9 +59,22 @@ class SearchSettings(_Model):
     focus: float = Field(0.0, ge=0, lt=1, allow_inf_nan=False, description="The fraction of a later "
                          "round's moves shared out in proportion to each point's best first walk's cost "
                          "so far (the rest evenly); 0: every point the same.")
+    recheckWithin: float = Field(0.0, ge=0, allow_inf_nan=False, description="Each recheck walks at a state "
+                                 "drawn uniformly within ± this of its point, per state variable, inside the "
+                                 "step's ranges (a point's incumbent and finalists at the same states): a "
+                                 "winner must walk around its point, not at it alone; 0: at the point.")
     hintCost: float | None = Field(None, gt=0, allow_inf_nan=False, description="The cost each winner is "
                                    "trained with as a hint (default: its mean measured cost). Lower is "
                                    "trusted more: a hint moves the mean by about 1 / (1 + lambda · cost).")
+
+    @model_validator(mode="after")
+    def _rechecks_to_spread(self):
+        if self.recheckWithin and not self.recheck:
+            raise PydanticCustomError(
+                "recheck_within_without_rechecks", "recheckWithin {within} places rechecks around their "
+                "points, but recheck is 0; set recheck to 1 or more, or drop recheckWithin",
+                {"within": f"{self.recheckWithin:g}"})
+        return self
 
     def points(self, ranges) -> int:
         """Search points over a step's ranges ((low, high) per state; a pinned state has one)."""

@@ -20,7 +20,9 @@ training states (``search: {rollouts, states, spread, ...}``, `SearchSettings`):
    where everything fell get most, those that already walk keep the rest, shared evenly);
 3. the incumbent and the ``finalists`` best moves of each point are walked ``recheck`` times
    more (a single noisy walk ranks a lucky knife edge first, and a move replaces the current
-   mix only by beating it over as many walks);
+   mix only by beating it over as many walks); with ``recheckWithin``, each recheck at a state
+   drawn around the point, the same for all of the point's candidates (a gait that walks only at
+   its point's slope, and falls a little up or down the slope, loses to one that walks there);
 4. each point's rechecked candidate with the lowest mean cost becomes a hint of every learned
    unit (a candidate walked once never wins against rechecked ones: its one walk is the lucky
    draw the rechecks guard against); with a ``margin``, a move wins only if its mean is below
@@ -46,8 +48,12 @@ class Search:
     """The candidates, their walks and the winners of one step's search."""
 
     def __init__(self, settings: SearchSettings, points: np.ndarray, parameters: list[tuple[str, ...]],
-                 seed_of: Callable[[int], np.random.SeedSequence]):
+                 seed_of: Callable[[int], np.random.SeedSequence], *, ranges: np.ndarray | None = None,
+                 recheck_seed_of: Callable[[int], np.random.SeedSequence] | None = None):
+        """``seed_of(move)`` draws a move; with ``recheckWithin``, ``recheck_seed_of(p · recheck + r)``
+        draws where point p's recheck r walks, inside ``ranges`` ((low, high) per state)."""
         self.settings, self.points, self._seed_of = settings, points, seed_of
+        self._ranges, self._recheck_seed_of = ranges, recheck_seed_of
         self.dims = [len(names) for names in parameters]
         spread = settings.spread
         #: each learned unit's half-widths, per parameter (one width for all where spread is a number)
@@ -117,6 +123,25 @@ class Search:
         if centre == point:
             return draw
         return [d + c for d, c in zip(draw, self.residuals(centre))]
+
+    def states(self, told: int, candidates: list[int]) -> np.ndarray:
+        """Where the search rollouts from the `told`-th on walk these candidates: at their points,
+        but a recheck with ``recheckWithin`` at its point's recheck state (`_recheck_state`)."""
+        first, each = self.settings.rollouts, self.settings.recheck
+        rows = []
+        for t, k in enumerate(candidates, told):
+            p = self.point(k)
+            spread = t >= first and self.settings.recheckWithin
+            rows.append(self._recheck_state(p, (t - first) % each) if spread else self.points[p])
+        return np.array(rows, dtype=float).reshape(len(candidates), self.points.shape[1])
+
+    def _recheck_state(self, point: int, r: int) -> np.ndarray:
+        """Point p's recheck r: drawn within ± recheckWithin of the point per state variable (its own
+        seed, so the incumbent and every finalist of the point walk there), clipped to the ranges."""
+        rng = np.random.default_rng(self._recheck_seed_of(point * self.settings.recheck + r))
+        w = self.settings.recheckWithin
+        return np.clip(self.points[point] + rng.uniform(-w, w, self.points.shape[1]),
+                       self._ranges[:, 0], self._ranges[:, 1])
 
     def _centre(self, point: int, r: int) -> tuple[int, int]:
         """The candidate a point's round r draws around, and how many times narrowed: its best

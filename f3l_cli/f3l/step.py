@@ -40,8 +40,8 @@ CHECKPOINT_FORMAT = "f3l-step-checkpoint"
 CHECKPOINT_VERSION = 1
 # Streams of the seed tree under each step: states, units, the task's generator per rollout,
 # the task's generator per test-grid point; under the pseudo-step "evaluate", grid cells; the
-# search's candidates.
-ROLLOUT_STREAM, UNIT_STREAM, TASK_STREAM, TEST_STREAM, EVALUATION_STREAM, SEARCH_STREAM = 0, 1, 2, 3, 4, 5
+# search's candidates; where the search's rechecks walk.
+ROLLOUT_STREAM, UNIT_STREAM, TASK_STREAM, TEST_STREAM, EVALUATION_STREAM, SEARCH_STREAM, RECHECK_STREAM = range(7)
 
 
 def step_key(step_id: str) -> int:
@@ -153,7 +153,9 @@ class RolloutLoop:
         if self.settings.search is not None:
             self.search = Search(self.settings.search, test_grid(plan, step, self.settings.search.states),
                                  [self._signature(u.primitive)[1] for u in step.learn],
-                                 lambda k: seed_sequence(plan.seed, step.id, SEARCH_STREAM, k))
+                                 lambda k: seed_sequence(plan.seed, step.id, SEARCH_STREAM, k),
+                                 ranges=np.array(step.ranges, dtype=float),
+                                 recheck_seed_of=lambda j: seed_sequence(plan.seed, step.id, RECHECK_STREAM, j))
             self.search_over = False
         # the default hard stop is the sampling's and comes on top of the search (a search cut
         # short trains no hints at all)
@@ -226,7 +228,7 @@ class RolloutLoop:
         search = self.search
         candidates = search.schedule(self.searched)[: min(self.settings.batchSize, self.max_rollouts - self.rollouts)]
         indices = tuple(range(self.rollouts, self.rollouts + len(candidates)))
-        states = search.points[[search.point(k) for k in candidates]]
+        states = search.states(self.searched, candidates)
         moves = [search.residuals(k) for k in candidates]
         residuals = [np.array([m[u] for m in moves]) for u in range(len(self.units))]
         offsets = self._mix(states, residuals, around_mean=True)

@@ -249,6 +249,39 @@ def test_a_point_whose_round_did_not_lower_its_best_enough_draws_wide_around_the
     assert restarted and narrowed  # both branches of the rule were taken
 
 
+def test_rechecks_within_a_radius_walk_around_their_point_each_candidate_at_the_same_states():
+    """recheckWithin: a point's first walks at the point, its rechecks at states drawn within the
+    radius of it and inside the step's ranges, recheck r of the incumbent and of every finalist at
+    the same state; the winners, and the hints, are still the points'."""
+    w = 0.04
+    plan = plan_of(STRUCTURE.replace("recheck: 2,", f"recheck: 2, recheckWithin: {w},"))
+    loop = RolloutLoop(plan, plan.step("1"), {}, TaskFrame(plan))
+    search, walked = loop.search, {}
+    for batch, _ in drive(loop, until_search_over=True):
+        for t, (k, state) in enumerate(zip(batch.search, batch.states), batch.indices[0]):
+            walked.setdefault(k, []).append((t, state))
+    lows, highs = np.array([-0.15, -0.1]), np.array([0.15, 0.1])
+    at = {}
+    for k, walks in walked.items():
+        point = search.points[search.point(k)]
+        (t0, first), rechecks = walks[0], walks[1:]
+        assert t0 < 64 and np.array_equal(first, point)
+        for r, (t, state) in enumerate(rechecks):
+            assert t >= 64 and np.all(np.abs(state - point) <= w + 1e-12)
+            assert np.all(state >= lows) and np.all(state <= highs)
+            at.setdefault((search.point(k), r), set()).add(tuple(state))
+    assert len(at) == 9 * 2 and all(len(states) == 1 for states in at.values())
+    moved = [np.abs(next(iter(s)) - search.points[p]) for (p, _), s in at.items()]
+    assert max(m.max() for m in moved) > w / 2  # drawn across the radius, not pinned at the point
+    assert any(next(iter(s))[0] == -0.15 for (p, _), s in at.items() if search.points[p][0] == -0.15)  # clipped
+    assert len({next(iter(at[p, 0])) for p in range(9)} | {next(iter(at[p, 1])) for p in range(9)}) == 18
+    # the same first walks as without the radius (the draws do not depend on it), rechecked elsewhere
+    plain = RolloutLoop(plan_of(), plan_of().step("1"), {}, TaskFrame(plan_of()))
+    drive(plain, until_search_over=True)
+    assert [c[0] for c in plain.search.costs] == [c[0] for c in search.costs]
+    assert [c[1:] for c in plain.search.costs] != [c[1:] for c in search.costs]
+
+
 def test_the_default_hard_stop_comes_on_top_of_the_search():
     """A search larger than 10 x samplesToStop still ends and hints its winners: the default
     maxRollouts is the sampling's (a run's step 1 once stopped at 1,000 of its 1,800 search walks
@@ -314,6 +347,9 @@ def test_a_spread_per_parameter_draws_each_parameter_within_its_own_half_width()
     ("search: {rollouts: 64, restart: 0.2, states: 3,", "search: restart: 0.2 acts on the rounds after the first"),
     ("search: {rollouts: 64, rounds: 2, focus: 1.0, states: 3,", "search: focus: "),
     ("search: {rollouts: 64, rounds: 2, restart: -0.1, states: 3,", "search: restart: "),
+    ("search: {rollouts: 64, states: 3, recheck: 0, recheckWithin: 0.02}  #",
+     "recheckWithin 0.02 places rechecks around their points, but recheck is 0"),
+    ("search: {rollouts: 64, recheckWithin: -0.02, states: 3,", "search: recheckWithin: "),
 ])
 def test_a_search_that_cannot_be_meant_is_refused_by_validate(one_error_line, tmp_path, change, fragment):
     text = STRUCTURE.replace("search: {rollouts: 64, states: 3, spread: 4.0,", change)
@@ -340,7 +376,8 @@ def fingerprints(run_dir):
 
 
 def test_a_run_killed_in_its_search_resumes_bit_identically(tmp_path):
-    (tmp_path / "s.yaml").write_text(STRUCTURE.replace("samplesToStop: 60", "samplesToStop: 400"))
+    (tmp_path / "s.yaml").write_text(STRUCTURE.replace("samplesToStop: 60", "samplesToStop: 400")
+                                     .replace("recheck: 2,", "recheck: 2, recheckWithin: 0.03,"))
     reference = tmp_path / "ref"
     f3l("run", tmp_path / "s.yaml", "--run-dir", reference)
     expected, info = fingerprints(reference)
