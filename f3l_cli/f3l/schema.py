@@ -118,6 +118,9 @@ class StepSettings(_Model):
                            "deterministic cost on a fixed test grid (0: no curve).")
     testStates: int = Field(5, ge=1, description="Test-grid points per free state variable (the grid "
                             "has at most an evaluation's 40 000 points).")
+    testRepeats: int = Field(1, ge=1, le=100, description="Walks of each test-grid point per curve point, "
+                             "each with its own generator (a task that takes rng), the same ones at every "
+                             "curve point; the curve is their mean (one noisy walk flips on a late fall).")
     maxFailedRollouts: int = Field(50, ge=0, description="Failed rollouts (task raised, NaN, "
                                    "non-positive cost) tolerated in a step before the run stops.")
     rolloutTimeout: float | None = Field(None, gt=0, allow_inf_nan=False, description="Seconds a rollout "

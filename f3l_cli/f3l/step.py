@@ -258,13 +258,16 @@ class RolloutLoop:
         return lows + (highs - lows) * rng.random(len(lows))
 
     def test_batch(self) -> Batch:
-        """The deterministic mix on the fixed test grid (a learning-curve point). Each grid point
-        keeps its task generator from one curve point to the next (common random numbers: the
-        curve moves with the policy, not with the noise)."""
-        offsets = self._mix(self.test_states, None)
-        points = tuple(range(len(self.test_states)))
-        seeds = tuple(task_seed(self.plan.seed, self.step.id, TEST_STREAM, j) for j in points)
-        return Batch(points, self.test_states, (), offsets, self.frame.jobs(self.test_states, offsets), seeds,
+        """The deterministic mix on the fixed test grid (a learning-curve point), every grid point
+        ``testRepeats`` times (repeat by repeat). Each grid point and repeat keeps its task
+        generator from one curve point to the next (common random numbers: the curve moves with
+        the policy, not with the noise); the first repeat's is the one a single walk has."""
+        n, repeats = len(self.test_states), self.settings.testRepeats
+        states = np.tile(self.test_states, (repeats, 1))
+        offsets = np.tile(self._mix(self.test_states, None), (repeats, 1))  # the mix once: bit for bit
+        seeds = tuple(task_seed(self.plan.seed, self.step.id, TEST_STREAM, j, *([r] if r else []))
+                      for r in range(repeats) for j in range(n))
+        return Batch(tuple(range(n * repeats)), states, (), offsets, self.frame.jobs(states, offsets), seeds,
                      test=True)
 
     # -- tell --------------------------------------------------------------------------------

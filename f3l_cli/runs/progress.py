@@ -60,7 +60,7 @@ def rollouts_left(plan, completed: set, loops: dict) -> float:
             s = st.search
             rollouts += max(s.rollouts + s.states ** free * (s.finalists + 1) * s.recheck - searched, 0)
         if st.testEvery:
-            rollouts += (math.ceil(rollouts / st.testEvery) + 1) * st.testStates ** free
+            rollouts += (math.ceil(rollouts / st.testEvery) + 1) * st.testStates ** free * st.testRepeats
         left += rollouts
     return left
 
@@ -140,10 +140,12 @@ class StepProgress(_Reporter):
             failed=loop.failed)
         self._t0[step.id] = (time.perf_counter(), loop.rollouts)
 
-    def first_test(self, step_id: str, points: int) -> str:
+    def first_test(self, step_id: str, points: int, repeats: int = 1) -> str:
         """Said at once when a step's first test batch starts: before it ends (a minute or more of
         robot episodes, longer on one worker) no rollout has finished to give a rate or an ETA."""
-        line = f"step {step_id}: testing the policy at {points} states before learning (the curve's first point)"
+        times = f", {repeats} walks each" if repeats > 1 else ""
+        line = (f"step {step_id}: testing the policy at {points} states{times} before learning "
+                f"(the curve's first point)")
         self._emit(line)
         return line
 

@@ -117,7 +117,7 @@ class Runner:
         if loop.test_due:
             a.batch = loop.test_batch()
             if self.progress and not loop.curve:
-                self.progress.first_test(loop.step.id, len(a.batch.states))
+                self.progress.first_test(loop.step.id, len(loop.test_states), loop.settings.testRepeats)
         elif not loop.done:
             a.batch = loop.ask()
         else:

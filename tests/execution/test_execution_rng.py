@@ -42,6 +42,30 @@ def test_test_grid_points_have_their_own_stream():
     assert not np.array_equal(rollout, test_point)
 
 
+def test_test_repeats_walk_each_grid_point_again_with_generators_of_their_own(tmp_path, tools):
+    """testRepeats 3: each curve point walks the test grid 3 times, repeat by repeat; the first
+    repeat is the single walk of testRepeats 1, repeat r of point j draws from (TEST_STREAM, j, r),
+    the curve is the mean of all of them, and the tests change nothing the run learns."""
+    from f3l_cli.recording.mcap_io import read_messages
+    structure = tools.write_structure(tmp_path / "user", samples=70)
+    for name, overrides in {"one": [], "three": ["defaults.testRepeats=3"]}.items():
+        start(structure, out=None, run_dir=tmp_path / name, seed=None, workers=1, overrides=overrides,
+              argv=["test"], progress=False)
+    assert tools.fingerprints(tmp_path / "one") == tools.fingerprints(tmp_path / "three")
+    tests = {name: [m for _, _, m in read_messages(tmp_path / name / "recording.mcap", ["/f3l/test"])]
+             for name in ("one", "three")}
+    assert [(m["step"], m["rollouts"]) for m in tests["one"]] == [(m["step"], m["rollouts"]) for m in tests["three"]]
+    for one, three in zip(tests["one"], tests["three"]):
+        assert len(one["costs"]) == 3 and len(three["costs"]) == 9 and three["costs"][:3] == one["costs"]
+        assert three["mean_cost"] == pytest.approx(np.mean(three["costs"]), rel=1e-12)
+    first = tests["three"][0]  # the defaults at every point: the costs differ by the noise's draws alone
+    for j in range(3):
+        for r in (1, 2):
+            drawn = generator(task_seed(3, "1", TEST_STREAM, j, r)).random() - \
+                generator(task_seed(3, "1", TEST_STREAM, j)).random()
+            assert first["costs"][3 * r + j] - first["costs"][j] == pytest.approx(0.05 * drawn, abs=1e-12)
+
+
 def _kill_after(tools, args, delay, run_dir):
     proc = subprocess.Popen([*tools.F3L, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True, env=tools.ENV)
