@@ -48,8 +48,8 @@ class Search:
     """The candidates, their walks and the winners of one step's search."""
 
     def __init__(self, settings: SearchSettings, points: np.ndarray, parameters: list[tuple[str, ...]],
-                 seed_of: Callable[[int], np.random.SeedSequence], *, ranges: np.ndarray | None = None,
-                 recheck_seed_of: Callable[[int], np.random.SeedSequence] | None = None):
+                 seed_of: Callable[[int], np.random.SeedSequence], *, ranges: np.ndarray,
+                 recheck_seed_of: Callable[[int], np.random.SeedSequence]):
         """``seed_of(move)`` draws a move; with ``recheckWithin``, ``recheck_seed_of(p · recheck + r)``
         draws where point p's recheck r walks, inside ``ranges`` ((low, high) per state)."""
         self.settings, self.points, self._seed_of = settings, points, seed_of

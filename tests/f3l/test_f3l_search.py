@@ -130,7 +130,8 @@ def test_a_margin_keeps_the_incumbent_unless_a_move_beats_it_by_that_fraction():
     assert len(ratios) >= 3
     margin = 1 - ratios[len(ratios) // 2]  # half of the moved points keep their move, the others not
     judged = Search(walked.settings.model_copy(update={"margin": margin}), walked.points,
-                    [("O_hPitch", "O_kPitch", "O_aPitch"), ("O_aRoll",)], loop.search._seed_of)
+                    [("O_hPitch", "O_kPitch", "O_aPitch"), ("O_aRoll",)], loop.search._seed_of,
+                    ranges=loop.search._ranges, recheck_seed_of=loop.search._recheck_seed_of)
     judged.costs = walked.costs
     winners = dict((k % 9, (k, c)) for k, c in judged.winners())
     kept = 0
