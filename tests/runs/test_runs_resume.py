@@ -33,12 +33,21 @@ def prints(run_dir):
 
 
 @pytest.fixture(scope="module")
-def reference(tmp_path_factory):
+def timed_reference(tmp_path_factory):
+    """The uninterrupted run's primitives, and its wall time (so that kills can land inside a run
+    on a fast machine as on a slow one)."""
     run_dir = tmp_path_factory.mktemp("ref") / "run"
+    started = time.perf_counter()
     f3l("run", STRUCTURE, "--run-dir", run_dir, *LONGER)
+    seconds = time.perf_counter() - started
     fingerprints, info = prints(run_dir)
     assert info["status"] == "COMPLETED" and len(fingerprints) == 3
-    return fingerprints
+    return fingerprints, seconds
+
+
+@pytest.fixture(scope="module")
+def reference(timed_reference):
+    return timed_reference[0]
 
 
 def _wait_for(predicate, proc, timeout=60):
@@ -110,16 +119,20 @@ def test_interrupt_then_resume_is_bit_identical(reference, tmp_path, sig, moment
 
 
 @THOROUGH
-def test_repeated_kills_at_random_moments(reference, tmp_path):
-    """kill -9 the run and then each resume at random moments until one finishes."""
+def test_repeated_kills_at_random_moments(timed_reference, tmp_path):
+    """kill -9 the run and then each resume at random moments until one finishes: the moments are
+    fractions of the uninterrupted run's wall time, so that they fall inside the run however fast
+    the machine is (at fixed 0.2-1.5 s a fast machine finished before the first kill)."""
+    reference, seconds = timed_reference
     rng = random.Random(1234)
     run_dir = tmp_path / "run"
-    rc, _ = _interrupt(run_dir, signal.SIGKILL, "start", rng.uniform(0.2, 1.5))
+    rc, _ = _interrupt(run_dir, signal.SIGKILL, "start", rng.uniform(0.05, 0.4) * seconds)
     kills = int(rc == -9)
     attempt = 0
     while rc != 0:  # each try waits a little longer, so a slow (loaded) start still gets somewhere
         attempt += 1
-        rc, err = _interrupt(run_dir, signal.SIGKILL, "start", rng.uniform(0.3, 1.2) + 0.2 * attempt, resume=True)
+        delay = (rng.uniform(0.1, 0.3) + 0.1 * attempt) * seconds
+        rc, err = _interrupt(run_dir, signal.SIGKILL, "start", delay, resume=True)
         assert rc in (0, -9), err
         kills += rc == -9
     assert kills >= 2
