@@ -41,7 +41,6 @@ from f3l_cli.reports.report_files import check_folder, write
 from f3l_cli.reports.terminal import table
 from f3l_cli.runs.progress import EpisodeProgress
 from f3l_cli.runs.rundir import check_output, write_json
-from f3l_cli.tasks.rollout import batch_entry_point
 
 
 def evaluate(path: str | Path, *, step: str | None = None, grid: Sequence[str] = (), options: Sequence[str] = (),
@@ -84,22 +83,15 @@ def run_episodes(evaluation: Evaluation, workers: int, progress: bool | None) ->
     return [[(outcomes[2 * r * n + j], outcomes[(2 * r + 1) * n + j]) for r in range(ev.repeats)] for j in range(n)]
 
 
-#: episodes one process walks as one batch when the task has a batch entry point (more robots
-#: share each control step's Python; progress then moves a batch at a time)
-SERIAL_BATCH = 32
-
-
 def _run(executor, jobs: list, seeds: list, progress: bool | None) -> list:
-    """Every episode, in order, with progress as they finish: in this process one at a time, or
-    `SERIAL_BATCH` at a time for a task that batches; all at once on a pool."""
+    """Every episode, in order, with progress as they finish: one at a time in this process,
+    all at once on a pool."""
     with EpisodeProgress(len(jobs), "evaluate", progress) as bar:
         if executor.workers == 1:
-            size = SERIAL_BATCH if batch_entry_point(executor.task) else 1
             outcomes = []
-            for start in range(0, len(jobs), size):
-                chunk = executor.submit(jobs[start:start + size], seeds[start:start + size])
-                outcomes += [f.result() for f in chunk]
-                bar.advance(len(chunk))
+            for job, seed in zip(jobs, seeds):
+                outcomes.append(executor.submit([job], [seed])[0].result())
+                bar.advance()
             return outcomes
         futures = executor.submit(jobs, seeds)
         pending = set(futures)

@@ -160,17 +160,3 @@ def test_a_robot_runs_digests_do_not_depend_on_its_workers(tmp_path, tools):
     assert len(walks[0]) == 8 and walks[0] == walks[1]
     # a batch's rollouts share its wall time: 2 batches of 4 robots, or 4 of 2
     assert [len({m["wall_s"] for m in r.values()}) for r in recorded] == [2, 4]
-
-
-def test_an_evaluation_in_one_process_walks_a_batching_task_in_batches_of_its_size():
-    """`f3l evaluate --workers 1`: a task with a batch entry point walks `SERIAL_BATCH` episodes per
-    call (the last call the rest), each the outcome it has alone; a task without one, one by one."""
-    from f3l_cli.reports.evaluate import SERIAL_BATCH, _run
-    jobs = [((s,), (0.5, -0.2 + s)) for s in np.linspace(-0.9, 0.9, 2 * SERIAL_BATCH + 5).tolist()]
-    seeds = [task_seed(3, "evaluate", TASK_STREAM, i) for i in range(len(jobs))]
-    batched = _run(SerialExecutor(TaskRef("noisy_task:BatchedNoisyReach", {}, (HERE,))), jobs, seeds, False)
-    assert [o.info["chunk"] for o in batched] == [SERIAL_BATCH] * (2 * SERIAL_BATCH) + [5] * 5
-    alone = TaskRef("noisy_task:NoisyReach", {}, (HERE,)).build()
-    assert _seen(batched, drop=("chunk",)) == _seen([evaluate(alone, *job, seed) for job, seed in zip(jobs, seeds)])
-    plain = _run(SerialExecutor(TaskRef("noisy_task:NoisyReach", {}, (HERE,))), jobs[:3], seeds[:3], False)
-    assert _seen(plain) == _seen(batched[:3], drop=("chunk",))
