@@ -44,12 +44,13 @@ def main(run: Path) -> int:
     from f3l_cli.runs.session import load_plan
 
     plan = load_plan(RunDir.open(run, lock=False))
+    grids = {step.id: test_grid(plan, step, step.settings.search.states)  # each step's search points
+             for step in plan.learn_steps if step.settings.search is not None}
     walks: dict[tuple, list[tuple[float, bool, float | None]]] = defaultdict(list)
     for _, _, m in read_messages(run / "recording.mcap", ["/f3l/rollout"]):
         if m["status"] == "searched" and m["cost"] is not None:
             info = m["info"] or {}
-            step = plan.step(m["step"])
-            points = test_grid(plan, step, step.settings.search.states)
+            points = grids[m["step"]]
             state = np.array(list(m["state"].values()))  # a recheck with recheckWithin: near its point
             point = tuple(round(float(v), 3) for v in points[np.argmin(np.abs(points - state).sum(axis=1))])
             walks[(m["step"], point)].append((m["cost"], bool(info.get("fell")), info.get("fall_time")))
