@@ -109,7 +109,7 @@ class StepSettings(_Model):
     samplesToStop: int = Field(1000, ge=1, description="The step ends once every learning unit has "
                                "this many new samples (accepted rollouts).")
     maxRollouts: int | None = Field(None, ge=1, description="Hard stop in rollouts, accepted or not, search "
-                                    "included (default 10 × samplesToStop plus the search's rollouts), so a "
+                                    "included (default 10 × samplesToStop × sampleRepeats plus the search's rollouts), so a "
                                     "step that rejects everything ends.")
     batchSize: int = Field(1, ge=1, description="Rollouts drawn from one policy and evaluated in "
                            "parallel before training in order; 1 is the thesis.")
@@ -121,6 +121,10 @@ class StepSettings(_Model):
     testRepeats: int = Field(1, ge=1, le=100, description="Walks of each test-grid point per curve point, "
                              "each with its own generator (a task that takes rng), the same ones at every "
                              "curve point; the curve is their mean (one noisy walk flips on a late fall).")
+    sampleRepeats: int = Field(1, ge=1, le=100, description="Walks of each sample drawn after the search, "
+                               "each a rollout with its own generator; the units learn from their mean "
+                               "cost, so a gait that walks one noisy episode and falls in another costs "
+                               "what its falls add (1: one walk, the thesis).")
     maxFailedRollouts: int = Field(50, ge=0, description="Failed rollouts (task raised, NaN, "
                                    "non-positive cost) tolerated in a step before the run stops.")
     rolloutTimeout: float | None = Field(None, gt=0, allow_inf_nan=False, description="Seconds a rollout "

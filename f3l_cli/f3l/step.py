@@ -94,6 +94,7 @@ class Batch:
     seeds: tuple[tuple[int, ...], ...]  # per job, the task's generator (task_seed)
     test: bool = False
     search: tuple[int, ...] = ()  # the search's candidate per rollout, for a batch of the search
+    repeats: int = 1  # consecutive rollouts that walk one sample (sampleRepeats)
 
 
 class TaskFrame:
@@ -160,7 +161,7 @@ class RolloutLoop:
         # the default hard stop is the sampling's and comes on top of the search (a search cut
         # short trains no hints at all)
         self.max_rollouts = self.settings.maxRollouts or (
-            10 * self.settings.samplesToStop + (self.search.size if self.search else 0))
+            10 * self.settings.samplesToStop * self.settings.sampleRepeats + (self.search.size if self.search else 0))
         if restore is None:
             self.units: list = [  # CrKR++ units, or another learner's (``learner:``)
                 new_unit(u, inputs.get(u.primitive) if u.source else None,
@@ -214,14 +215,19 @@ class RolloutLoop:
         """The next batch of rollouts (call only when not done)."""
         if not self.search_over:
             return self._ask_search()
-        b = min(self.settings.batchSize, self.max_rollouts - self.rollouts)
-        indices = tuple(range(self.rollouts, self.rollouts + b))
-        states = np.array([self._draw_state(i) for i in indices])
+        k = self.settings.sampleRepeats
+        b = min(self.settings.batchSize, -(-(self.max_rollouts - self.rollouts) // k))
+        indices = tuple(range(self.rollouts, self.rollouts + b * k))
+        # a sample's state is drawn with its first rollout's index: one walk each is the thesis' loop
+        states = np.array([self._draw_state(i) for i in indices[::k]])
         self._outstanding_rng = [u.rng.bit_generator.state for u in self.units]
         residuals = [u.sample_many(states[:, cols]) for u, cols in zip(self.units, self._state_cols)]
         offsets = self._mix(states, residuals)
+        states, offsets = np.repeat(states, k, axis=0), np.repeat(offsets, k, axis=0)
+        residuals = [np.repeat(r, k, axis=0) for r in residuals]
         seeds = tuple(task_seed(self.plan.seed, self.step.id, TASK_STREAM, i) for i in indices)
-        return Batch(indices, states, tuple(residuals), offsets, self.frame.jobs(states, offsets), seeds)
+        return Batch(indices, states, tuple(residuals), offsets, self.frame.jobs(states, offsets), seeds,
+                     repeats=k)
 
     def _ask_search(self) -> Batch:
         """The search's next candidates: as many of the known ones as a batch holds."""
@@ -272,26 +278,36 @@ class RolloutLoop:
 
     # -- tell --------------------------------------------------------------------------------
     def tell(self, batch: Batch, outcomes: list[Outcome]) -> list[RolloutRecord]:
-        """Train on a batch in index order; returns one record per rollout."""
+        """Train on a batch in index order, each sample on the mean cost of its walks; returns one
+        record per rollout (a sample's walks share its status and verdicts)."""
         self._outstanding_rng = None
         if batch.search:
             return self._tell_search(batch, outcomes)
-        records = []
-        for j, (index, outcome) in enumerate(zip(batch.indices, outcomes)):
-            (error, usable), verdicts = _verdict(outcome), {}
-            if not usable:
-                self.failed += 1
-                status = "failed"
+        records, k = [], batch.repeats
+        for first in range(0, len(outcomes), k):
+            walks = outcomes[first:first + k]
+            verdicts_of = [_verdict(o) for o in walks]
+            failed = sum(not usable for _, usable in verdicts_of)
+            verdicts = {}
+            if failed:
+                self.failed += failed
+                if failed < len(walks):
+                    reason = f"{failed} of the sample's {len(walks)} walks failed"
+                    verdicts = {u.primitive: UnitVerdict(False, reason, None) for u in self.step.learn}
+                statuses = ["failed" if not usable else "rejected" for _, usable in verdicts_of]
             else:
+                cost = float(np.mean([o.cost for o in walks]))
                 rejected = False
                 for u, learned, cols, res in zip(self.units, self.step.learn, self._state_cols, batch.residuals):
-                    r = u.train(batch.states[j, cols], res[j], outcome.cost)
+                    r = u.train(batch.states[first, cols], res[first], cost)
                     verdicts[learned.primitive] = UnitVerdict(r.accepted, r.reason, r.standardized)
                     rejected |= not r.accepted
-                self.rejected += rejected
-                status = "rejected" if rejected else "accepted"
-            records.append(RolloutRecord(index, outcome.cost, error, status, verdicts))
-            self.rollouts += 1
+                statuses = ["rejected" if rejected else "accepted"] * len(walks)
+            self.rejected += statuses.count("rejected")
+            for index, outcome, (error, _), status in zip(batch.indices[first:first + k], walks, verdicts_of,
+                                                           statuses):
+                records.append(RolloutRecord(index, outcome.cost, error, status, verdicts))
+                self.rollouts += 1
         return records
 
     def _tell_search(self, batch: Batch, outcomes: list[Outcome]) -> list[RolloutRecord]:

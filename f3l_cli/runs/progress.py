@@ -38,12 +38,13 @@ def report_every() -> float:
 
 def rollouts_left(plan, completed: set, loops: dict) -> float:
     """Rollouts the run still needs, tests and searches included: per learning step, the samples
-    it lacks times the rollouts it has spent per accepted sample so far (the run's ratio for a
-    step that has not started, or has fewer than 10 samples; 1 before any), plus what is left of
-    its search (rechecks counted in full)."""
-    spent = sum(r.rollouts - r.searched for r in loops.values())
+    it lacks times the samples it has drawn per accepted one so far (the run's ratio for a step
+    that has not started, or has fewer than 10 samples; 1 before any) times its walks per sample,
+    plus what is left of its search (rechecks counted in full)."""
+    def drawn(step_id, r):  # the samples a step has drawn after its search
+        return (r.rollouts - r.searched) / plan.step(step_id).settings.sampleRepeats
     accepted = sum(r.new_samples for r in loops.values())
-    overall = spent / accepted if accepted >= 10 else 1.0
+    overall = sum(drawn(sid, r) for sid, r in loops.items()) / accepted if accepted >= 10 else 1.0
     left = 0.0
     for step in plan.learn_steps:
         if step.id in completed:
@@ -51,10 +52,9 @@ def rollouts_left(plan, completed: set, loops: dict) -> float:
         st = step.settings
         loop = loops.get(step.id)
         searched = loop.searched if loop is not None else 0
-        ratio = (loop.rollouts - searched) / loop.new_samples if loop is not None and loop.new_samples >= 10 \
-            else overall
+        ratio = drawn(step.id, loop) / loop.new_samples if loop is not None and loop.new_samples >= 10 else overall
         need = max(st.samplesToStop - (loop.new_samples if loop is not None else 0), 0)
-        rollouts = min(need * ratio, st.maxRollouts or math.inf)
+        rollouts = min(need * ratio * st.sampleRepeats, st.maxRollouts or math.inf)
         free = sum(lo != hi for lo, hi in step.ranges)
         if st.search is not None:
             s = st.search

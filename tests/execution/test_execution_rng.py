@@ -66,6 +66,28 @@ def test_test_repeats_walk_each_grid_point_again_with_generators_of_their_own(tm
             assert first["costs"][3 * r + j] - first["costs"][j] == pytest.approx(0.05 * drawn, abs=1e-12)
 
 
+def test_sample_repeats_walk_each_sample_with_generators_of_their_own(tmp_path, tools):
+    """sampleRepeats 3 in a real run: a sample's three walks are three recorded rollouts with the
+    same state and parameters, each drawing from its own index's generator, whatever the workers."""
+    structure = tools.write_structure(tmp_path / "user", samples=40)
+    repeats = ["defaults.sampleRepeats=3", "defaults.batchSize=2"]
+    for workers in (1, 2):
+        start(structure, out=None, run_dir=tmp_path / f"w{workers}", seed=None, workers=workers,
+              overrides=repeats, argv=["test"], progress=False)
+    assert tools.fingerprints(tmp_path / "w1") == tools.fingerprints(tmp_path / "w2")
+    walks = tools.rollouts(tmp_path / "w2")
+    assert _draws(tools, tmp_path / "w1") == _draws(tools, tmp_path / "w2")
+    for step in ("1", "2"):
+        indices = sorted(i for s, i in walks if s == step)
+        assert len(indices) % 3 == 0 and len(indices) >= 3 * 40
+        for first in indices[::3]:
+            sample = [walks[(step, first + r)] for r in range(3)]
+            assert all(w["state"] == sample[0]["state"] and w["parameters"] == sample[0]["parameters"] and
+                       w["status"] == sample[0]["status"] for w in sample)
+            assert [w["info"]["draw"] for w in sample] == \
+                [generator(task_seed(3, step, TASK_STREAM, first + r)).random() for r in range(3)]
+
+
 def _kill_after(tools, args, delay, run_dir):
     proc = subprocess.Popen([*tools.F3L, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True, env=tools.ENV)

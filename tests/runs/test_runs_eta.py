@@ -32,6 +32,16 @@ def test_rollouts_left_uses_each_steps_own_acceptance_and_counts_test_points():
     assert rollouts_left(plan, {"1", "2"}, {}) == 0
 
 
+def test_rollouts_left_counts_each_samples_walks():
+    """sampleRepeats 3 in step 2: its samples cost 3 rollouts each, and step 1's ratio of samples
+    drawn per accepted one carries over to it in samples, not in rollouts."""
+    plan = compile_source(load_text(STRUCTURE.replace("testEvery: 0}", "testEvery: 0, sampleRepeats: 3}"), "s.yaml"))
+    run1 = SimpleNamespace(rollouts=60, new_samples=40, searched=0)
+    assert rollouts_left(plan, {"1"}, {"2": SimpleNamespace(rollouts=90, new_samples=20, searched=0)}) == \
+        pytest.approx((200 - 20) * 1.5 * 3)  # 30 samples drawn for 20 accepted
+    assert rollouts_left(plan, set(), {"1": run1}) == pytest.approx(60 * 1.5 + 3 * 3 + 200 * 1.5 * 3)
+
+
 def test_the_runs_line_says_the_rate_and_the_time_left():
     progress = StepProgress(enabled=False)
     progress._started -= 100.0  # as if the session had run 100 s
