@@ -36,13 +36,6 @@
 # - short sampling phases (samplesToStop 100-150), rounds of 40 and a standardization pool of 30,
 #   so that several rounds and the standardization act within a step (thesis: 900 and 300, for
 #   steps 10-20x longer);
-# - each sample CrKR++ draws after a search is walked 3 times (sampleRepeats, each walk with
-#   its own noise) and the units learn from the mean: a gait that falls in one of three walks
-#   costs more than maximumCost and is refused (one walk each let step 3's samples make the
-#   lateral end fall, notebook section 21);
-# - step 3's search takes a move 10 % better than the mix (margin 0.1) and samples at
-#   varianceMultiplier 4: the lateral line's walks vary by 2-3 % between noisy walks and the
-#   defaults walk it well, so its gains are small, and wide samples only drifted it;
 # - each learning-curve point walks every test point 3 times (testRepeats: the tests change
 #   nothing the run learns).
 name: darwin-slopes-mujoco
@@ -86,7 +79,6 @@ defaults:
   testEvery: 120
   testStates: 5
   testRepeats: 3  # each learning-curve point: 3 noisy walks per test point (one flips on a late fall)
-  sampleRepeats: 3  # each CrKR++ sample: the mean of 3 noisy walks
 primitives:
   frontalA: {states: [s_frontal], parameters: [O_hPitch, O_kPitch, O_aPitch]}
   frontalB: {states: [s_frontal], parameters: [A_flexHip, A_flexKnee]}
@@ -125,9 +117,9 @@ steps:
     learn: [lateralA]
     ranges: {s_frontal: 0, s_lateral: [-0.18, 0.18]}
     settings:
-      varianceMultiplier: 4
+      varianceMultiplier: 9
       samplesToStop: 100
-      search: {rollouts: 360, states: 9, spread: 10.0, finalists: 3, recheck: 2, recheckWithin: 0.0225, margin: 0.1,
+      search: {rollouts: 360, states: 9, spread: 10.0, finalists: 3, recheck: 2, recheckWithin: 0.0225, margin: 0.2,
                hintCost: 0.002}
   "4":
     after: ["3"]

@@ -73,8 +73,8 @@ def _moment(run_dir: Path, which: str):
     }[which]
 
 
-def _interrupt(run_dir, sig, moment, delay, resume=False):
-    args = ["resume", run_dir] if resume else ["run", STRUCTURE, "--run-dir", run_dir, *LONGER]
+def _interrupt(run_dir, sig, moment, delay, resume=False, settings=tuple(LONGER)):
+    args = ["resume", run_dir] if resume else ["run", STRUCTURE, "--run-dir", run_dir, *settings]
     proc = subprocess.Popen([*F3L, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
     if _wait_for(_moment(run_dir, moment), proc):
         time.sleep(delay)
@@ -116,6 +116,19 @@ def test_interrupt_then_resume_is_bit_identical(reference, tmp_path, sig, moment
     keys = [(m["step"], m["index"]) for t, _, m in read_messages(run_dir / "recording.mcap", ["/f3l/rollout"])]
     assert len(keys) == len(set(keys))
     assert sum(s.get("rollouts", 0) for s in info["steps"].values()) == len(keys)
+
+
+@THOROUGH
+def test_a_run_whose_samples_are_walked_twice_resumes_bit_for_bit(tmp_path):
+    """sampleRepeats 2 in batches of 3 samples (6 walks a batch): killed with -9 after its first
+    checkpoint and resumed, it ends with the uninterrupted run's primitives."""
+    repeats = ("--set", "defaults.sampleRepeats=2", "--set", "defaults.batchSize=3")
+    f3l("run", STRUCTURE, "--run-dir", tmp_path / "reference", *repeats)
+    run_dir = tmp_path / "run"
+    rc, err = _interrupt(run_dir, signal.SIGKILL, "first checkpoint", 0.013, settings=repeats)
+    assert rc == -9, err
+    f3l("resume", run_dir, "--workers", 2)
+    assert prints(run_dir)[0] == prints(tmp_path / "reference")[0]
 
 
 @THOROUGH

@@ -1,0 +1,148 @@
+# darwin_slopes_mujoco.yaml as run 10 learned it (section 20), with two changes (notebook
+# section 21):
+# - each sample CrKR++ draws after a search is walked 3 times (sampleRepeats, each walk with
+#   its own noise) and the units learn from the mean: a gait that falls in one of three walks
+#   costs more than maximumCost and is refused (one walk each let step 3's samples make the
+#   lateral end fall);
+# - step 3's search takes a move 10 % better than the mix (margin 0.1) and samples at
+#   varianceMultiplier 4: the lateral line's walks vary by 2-3 % between noisy walks and the
+#   defaults walk it well, so its gains are small, and wide samples only drifted it.
+#
+#   f3l run benchmarks/darwin_pilots/mujoco_sample_repeats.yaml --workers 2
+#
+# Run 11 learned this structure from learning_structures/darwin_slopes_mujoco.yaml at c7eac4c
+# (the same text but for this header and the name).
+name: mujoco-sample-repeats
+seed: 1
+task:
+  performer: darwin_slopes
+  options:
+    engine: mujoco
+    fade_s: 67
+    hold_s: 33
+    fall_penalty: 20.0
+    controller: {eta_pitch: -0.375}  # -5x the retuned default: a heel-loaded sole turns its toes up
+    servo_noise: 0.0087  # 0.5 deg (rad, std per servo target per control step)
+    imu_noise: 0.0087    # 0.5 deg on the heading, 0.5 deg/s on its rate
+evaluation:
+  # the training episode, the thesis' own; the held-out set is
+  # `f3l evaluate RUN --random 60 --seed 2027 --repeats 3` (the noise above stays on)
+  grid: {s_frontal: "-0.16:0.16:9", s_lateral: "-0.16:0.16:9"}
+states: [s_frontal, s_lateral]
+parameters: [O_hPitch, O_kPitch, O_aPitch, A_flexHip, A_flexKnee,
+             C_left_hPitch, C_left_kPitch, C_right_hPitch, C_right_kPitch,
+             O_aRoll, A_balancingLeft, A_balancingRight]
+defaults:
+  # Appendix B where the scale allows it: lambda, minimumVariance, kernel, standardization rule.
+  lambda: 150
+  minimumVariance: 0.25
+  kernelMultiplier: 1
+  kernelStdDev: 0.05
+  maxAdmissibleDistanceToUseStandardizePool: 0.4
+  lambdaForStandardizedCosts: 25
+  numberTryoutsConsideredWhenStandardizing: 9
+  maximumCostStandardized: 10
+  # CrKR++ learns from walks that did not fall (a fall costs > 20) and cost below 4
+  maximumCost: 4.0
+  rolloutsPerRun: 40
+  standardizePoolSize: 30
+  # the thesis' 2.5e-5 scaled by its samples per step (~7200) over ours (~900)
+  agingFactor: 2.0e-4
+  batchSize: 2
+  checkpointEvery: 10
+  testEvery: 120
+  testStates: 5
+  testRepeats: 3  # each learning-curve point: 3 noisy walks per test point (one flips on a late fall)
+  sampleRepeats: 3  # each CrKR++ sample: the mean of 3 noisy walks
+primitives:
+  frontalA: {states: [s_frontal], parameters: [O_hPitch, O_kPitch, O_aPitch]}
+  frontalB: {states: [s_frontal], parameters: [A_flexHip, A_flexKnee]}
+  lateralA: {states: [s_lateral], parameters: [C_left_hPitch, C_left_kPitch, C_right_hPitch, C_right_kPitch, O_aRoll]}
+  lateralB: {states: [s_lateral], parameters: [A_balancingLeft, A_balancingRight]}
+  omniA: {states: [s_frontal, s_lateral], parameters: [O_hPitch, O_kPitch, O_aPitch]}
+  omniB: {states: [s_frontal, s_lateral], parameters: [A_flexHip, A_flexKnee]}
+  omniC: {states: [s_frontal, s_lateral], parameters: [C_left_hPitch, C_left_kPitch, C_right_hPitch, C_right_kPitch, O_aRoll]}
+  omniD: {states: [s_frontal, s_lateral], parameters: [A_balancingLeft, A_balancingRight]}
+steps:
+  "1":
+    # the whole frontal line, as the thesis (its -0.16 end is the grid's steepest row); 9 search
+    # points 0.045 apart (the kernel is 0.05 wide), 1,800 first walks of the five frontal
+    # parameters in 4 rounds: each round at half the spread around each point's best walk so far,
+    # unless its last round lowered that by less than 20 % (then wide around the mix again), and
+    # three quarters of a round's walks where the best walks cost most (notebook section 18)
+    learn: [frontalA, frontalB]
+    ranges: {s_frontal: [-0.18, 0.18], s_lateral: 0}
+    settings:
+      varianceMultiplier: 9
+      samplesToStop: 100
+      search: {rollouts: 1800, rounds: 4, narrowing: 0.5, restart: 0.2, focus: 0.75, states: 9,
+               spread: {O_hPitch: 40.0, O_kPitch: 25.0, O_aPitch: 20.0, A_flexHip: 12.0, A_flexKnee: 20.0},
+               finalists: 3, recheck: 2, recheckWithin: 0.0225, margin: 0.2, hintCost: 0.0002}
+  "2":
+    after: ["1"]
+    learn: [frontalB]
+    fixed: [frontalA]
+    ranges: {s_frontal: [-0.18, 0.18], s_lateral: 0}
+    settings:
+      varianceMultiplier: 4
+      samplesToStop: 100
+      search: {rollouts: 270, states: 9, spread: 12.0, finalists: 3, recheck: 2, recheckWithin: 0.0225, margin: 0.2,
+               hintCost: 0.002}
+  "3":
+    learn: [lateralA]
+    ranges: {s_frontal: 0, s_lateral: [-0.18, 0.18]}
+    settings:
+      varianceMultiplier: 4
+      samplesToStop: 100
+      search: {rollouts: 360, states: 9, spread: 10.0, finalists: 3, recheck: 2, recheckWithin: 0.0225, margin: 0.1,
+               hintCost: 0.002}
+  "4":
+    after: ["3"]
+    learn: [lateralB]
+    fixed: [lateralA]
+    ranges: {s_frontal: 0, s_lateral: [-0.18, 0.18]}
+    settings:
+      varianceMultiplier: 4
+      samplesToStop: 100
+      search: {rollouts: 270, states: 9, spread: 8.0, finalists: 3, recheck: 2, recheckWithin: 0.0225, margin: 0.2,
+               hintCost: 0.002}
+  "5.1":
+    # 5 x 5 search points over the box, 12 moves of the five frontal parameters around the mix
+    # per point, in 2 rounds: the second narrower where the first found a better walk, wide again
+    # where it did not, three quarters of it at the points whose best walk costs most (the uphill
+    # diagonals; as step 1, notebook section 18)
+    after: ["2", "4"]
+    learn: [omniA, omniB]
+    fixed: [frontalA, frontalB, lateralA, lateralB]
+    ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
+    settings:
+      varianceMultiplier: 4
+      kernelStdDev: 0.06
+      samplesToStop: 150
+      testStates: 4
+      search: {rollouts: 325, rounds: 2, restart: 0.2, focus: 0.75, states: 5, spread: 8.0, finalists: 3,
+               recheck: 2, recheckWithin: 0.045, margin: 0.2, hintCost: 0.0002}
+  "5.2":
+    after: ["5.1"]
+    learn: [omniA, omniB]
+    fixed: [frontalA, frontalB, lateralA, lateralB]
+    ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
+    settings: {varianceMultiplier: 3, kernelStdDev: 0.06, samplesToStop: 100, testStates: 4}
+  "6.1":
+    after: ["5.2"]
+    learn: [omniC, omniD]
+    fixed: [frontalA, frontalB, lateralA, lateralB, omniA, omniB]
+    ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
+    settings:
+      varianceMultiplier: 3
+      kernelStdDev: 0.06
+      samplesToStop: 150
+      testStates: 4
+      search: {rollouts: 325, states: 5, spread: 6.0, finalists: 3, recheck: 2, recheckWithin: 0.045, margin: 0.2,
+               hintCost: 0.002}
+  "6.2":
+    after: ["6.1"]
+    learn: [omniC, omniD]
+    fixed: [frontalA, frontalB, lateralA, lateralB, omniA, omniB]
+    ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
+    settings: {varianceMultiplier: 2, kernelStdDev: 0.06, samplesToStop: 100, testStates: 4}
