@@ -1,9 +1,12 @@
 # The thesis' learning structure for DARwIn-OP walking on slopes (section 5.3.5, Figs. 5.9-5.12),
 # learned by itself on MuJoCo: no hints from outside, every search inside the run, every rollout
 # under servo and IMU noise, on the thesis' own 67 + 33 s episode. Its run, its wall time and its
-# held-out numbers: README ("The robot learns to walk on slopes") and notebook section 20.
+# held-out numbers: README ("The robot learns to walk on slopes") and notebook section 22.
 #
 #   f3l run learning_structures/darwin_slopes_mujoco.yaml --workers 2
+#
+# (The shipped policy's run took run 11's rollouts, `--reuse runs/mujoco_learn11`: this structure
+# is benchmarks/darwin_pilots/mujoco_sample_repeats.yaml but for its tests, so it learns the same.)
 #
 #   gamma_walkSlope = (gamma_frontal + (omniA || omniB)) || (gamma_lateral + (omniC || omniD))
 #
@@ -36,8 +39,17 @@
 # - short sampling phases (samplesToStop 100-150), rounds of 40 and a standardization pool of 30,
 #   so that several rounds and the standardization act within a step (thesis: 900 and 300, for
 #   steps 10-20x longer);
-# - each learning-curve point walks every test point 3 times (testRepeats: the tests change
-#   nothing the run learns).
+# - each sample CrKR++ draws after a search is walked 3 times (sampleRepeats, each walk with
+#   its own noise) and the units learn from the mean: a gait that falls in one of three walks
+#   costs more than maximumCost and is refused (one walk each let step 3's samples make the
+#   lateral end fall, notebook section 21);
+# - step 3's search takes a move 10 % better than the mix (margin 0.1) and samples at
+#   varianceMultiplier 4: the lateral line's walks vary by 2-3 % between noisy walks and the
+#   defaults walk it well, so its gains are small, and wide samples only drifted it;
+# - each learning-curve point walks every test point 3 times (testRepeats), and the points lie at
+#   the centres of equal parts of each range (testPlacement: centres; the range's ends put 12 of
+#   the omni steps' 16 points on the box's edge, outside the evaluation's +-0.16, where single
+#   late falls moved the curves, section 21); the tests change nothing the run learns.
 name: darwin-slopes-mujoco
 seed: 1
 task:
@@ -79,6 +91,8 @@ defaults:
   testEvery: 120
   testStates: 5
   testRepeats: 3  # each learning-curve point: 3 noisy walks per test point (one flips on a late fall)
+  testPlacement: centres  # the centres of testStates equal parts of each range, not its ends
+  sampleRepeats: 3  # each CrKR++ sample: the mean of 3 noisy walks
 primitives:
   frontalA: {states: [s_frontal], parameters: [O_hPitch, O_kPitch, O_aPitch]}
   frontalB: {states: [s_frontal], parameters: [A_flexHip, A_flexKnee]}
@@ -117,9 +131,9 @@ steps:
     learn: [lateralA]
     ranges: {s_frontal: 0, s_lateral: [-0.18, 0.18]}
     settings:
-      varianceMultiplier: 9
+      varianceMultiplier: 4
       samplesToStop: 100
-      search: {rollouts: 360, states: 9, spread: 10.0, finalists: 3, recheck: 2, recheckWithin: 0.0225, margin: 0.2,
+      search: {rollouts: 360, states: 9, spread: 10.0, finalists: 3, recheck: 2, recheckWithin: 0.0225, margin: 0.1,
                hintCost: 0.002}
   "4":
     after: ["3"]

@@ -36,6 +36,10 @@ def run(structure: Path = typer.Argument(..., help=STRUCTURE_HELP),
         address: Optional[str] = typer.Option(None, "--address", help=ADDRESS_HELP),
         set_: List[str] = typer.Option([], "--set", metavar="KEY=VALUE",
                                        help="Override a key: dotted.key=value (value is YAML; repeatable)."),
+        reuse: Optional[Path] = typer.Option(None, "--reuse", metavar="RUN",
+                                             help="Take RUN's recorded rollouts instead of walking them wherever "
+                                                  "this run asks for the same ones (same task and seed; a step's "
+                                                  "state and parameters bit for bit); tests are walked anew."),
         ) -> None:
     """Validate, compile and run every step, checkpointing and recording; prints the run directory."""
     from f3l_cli.runs.session import start
@@ -44,7 +48,7 @@ def run(structure: Path = typer.Argument(..., help=STRUCTURE_HELP),
     if out is not None and run_dir is not None:
         raise StructureError("give --out or --run-dir, not both")
     rd = start(resolve(structure), out=out, run_dir=run_dir, seed=seed, workers=workers, overrides=set_,
-               argv=_argv(), executor=executor, address=address)
+               argv=_argv(), executor=executor, address=address, reuse=reuse)
     typer.echo(str(rd.path))
 
 

@@ -118,6 +118,12 @@ class StepSettings(_Model):
                            "deterministic cost on a fixed test grid (0: no curve).")
     testStates: int = Field(5, ge=1, description="Test-grid points per free state variable (the grid "
                             "has at most an evaluation's 40 000 points).")
+    testPlacement: Literal["ends", "centres"] = Field("ends", description="Where the test grid's points "
+                                                      "lie on each free state's range: 'ends' spans it end to end "
+                                                      "(the thesis' grid), 'centres' puts each point at the centre of "
+                                                      "one of testStates equal parts, so the curve weighs the range "
+                                                      "as the step's uniform draws do (an end point has samples on "
+                                                      "one side only).")
     testRepeats: int = Field(1, ge=1, le=100, description="Walks of each test-grid point per curve point, "
                              "each with its own generator (a task that takes rng), the same ones at every "
                              "curve point; the curve is their mean (one noisy walk flips on a late fall).")

@@ -125,9 +125,14 @@ class TaskFrame:
         return self.defaults[self._param_cols] + offsets
 
 
-def test_grid(plan: Plan, step: LearnStep, points: int) -> np.ndarray:
-    """A fixed grid inside the step's ranges (pinned states stay pinned)."""
-    axes = [np.array([lo]) if lo == hi else np.linspace(lo, hi, points) for lo, hi in step.ranges]
+def test_grid(plan: Plan, step: LearnStep, points: int, *, centres: bool = False) -> np.ndarray:
+    """A fixed grid inside the step's ranges (pinned states stay pinned): end to end, or at the
+    centres of ``points`` equal parts of each range (``testPlacement: centres``)."""
+    def axis(lo: float, hi: float) -> np.ndarray:
+        if lo == hi:
+            return np.array([lo])
+        return lo + (np.arange(points) + 0.5) * ((hi - lo) / points) if centres else np.linspace(lo, hi, points)
+    axes = [axis(lo, hi) for lo, hi in step.ranges]
     return np.array(list(itertools.product(*axes)), dtype=float)
 
 
@@ -146,7 +151,8 @@ class RolloutLoop:
         self.plan, self.step, self.frame = plan, step, frame
         self.settings = step.settings
         self.fixed = [inputs[name] for name, _ in step.fixed]
-        self.test_states = test_grid(plan, step, self.settings.testStates)
+        self.test_states = test_grid(plan, step, self.settings.testStates,
+                                     centres=self.settings.testPlacement == "centres")
         self._state_cols = [[plan.states.index(s) for s in self._signature(u.primitive)[0]] for u in step.learn]
         self._outstanding_rng: list[dict] | None = None
         self.search: Search | None = None

@@ -63,6 +63,8 @@ def describe(path: str | Path) -> dict:
            "structure": info.structure, "overrides": info.overrides, "started": info.started,
            "stopped": info.stopped, "error": info.error, "sessions": len(info.sessions),
            "provenance": info.provenance, "steps": steps}
+    if info.reused is not None:
+        out["reused"] = info.reused
     if (rd.path / CONSOLE_LOG).exists():
         out["console_log"] = str(rd.path / CONSOLE_LOG)
     out["plan"] = _plan(rd, plan, info)
@@ -168,6 +170,9 @@ def render(info: dict) -> str:
     git = info["provenance"].get("git", {})
     lines.append(f"  f3l {info['provenance']['packages'].get('f3l-cli')}, git {str(git.get('commit'))[:12]}"
                  f"{' (dirty)' if git.get('dirty') else ''}, python {info['provenance']['python']}")
+    if info.get("reused"):
+        lines.append(f"  reuses the rollouts of {info['reused']['run']} (git {str(info['reused']['git'])[:12]}) "
+                     "where it asks for the same")
     plan = info["plan"]
     options = ", ".join(f"{k}={v}" for k, v in plan["task_options"].items())
     lines.append(f"  plan from {plan['read_from']}: task {plan['task']}{f' ({options})' if options else ''}, "

@@ -47,6 +47,7 @@ class RunInfo:
     run_id: str | None = None  # None: a run from before ids were kept
     structure_sha256: str | None = None
     recording_lost: dict[str, int] | None = None  # rollouts lost from the recording before a resume
+    reused: dict | None = None  # `f3l run --reuse RUN`: that run's path, id and git revision
     format: str = RUN_FORMAT
     version: int = RUN_VERSION
 
@@ -58,7 +59,7 @@ class RunInfo:
             except StoredFileError as exc:
                 raise RunDirError(str(exc)) from None
         info = _read(cls, data, where, frozenset({"error", "run_id", "structure_sha256", "recording_lost",
-                                                  "search_path"}))
+                                                  "search_path", "reused"}))
         if not (isinstance(info.seed, int) and not isinstance(info.seed, bool)) or not isinstance(info.status, str):
             raise RunDirError(f"{where}: damaged (seed {info.seed!r}, status {info.status!r})")
         return info

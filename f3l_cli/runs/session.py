@@ -30,9 +30,12 @@ from f3l_cli.tasks.registry import TaskRef
 
 def start(structure: Path, *, out: Path | None, run_dir: Path | None, seed: int | None, workers: int | None,
           overrides: list[str], argv: list[str], progress: bool | None = None, executor: str = "local",
-          address: str | None = None) -> RunDir:
+          address: str | None = None, reuse: Path | None = None) -> RunDir:
+    """A new run; with ``reuse``, another run's recorded rollouts stand in for walks wherever this
+    run asks for the very same ones (:func:`reusable_rollouts`)."""
     plan = compile_file(structure, overrides, seed)
     check_before_running(plan)
+    reused, source = reusable_rollouts(plan, reuse) if reuse is not None else ({}, None)
     workers = workers if workers is not None or executor == "ray" else 1
     rd = RunDir.create(plan.name, out=out, run_dir=run_dir)
     log = ConsoleLog(rd.path / CONSOLE_LOG)
@@ -41,6 +44,10 @@ def start(structure: Path, *, out: Path | None, run_dir: Path | None, seed: int 
                  list(overrides), argv, workers)
         log.keep(f"$ {shlex.join(argv)}")
         log.say(f"run directory: {rd.path}")
+        if source is not None:
+            rd.update_info(reused=source)
+            log.say(f"reusing the {len(reused)} rollouts recorded by {source['run']} (git {source['git']}) "
+                    "wherever this run asks for the same step, index, state and parameters; tests are walked anew")
         recorder = RunRecorder.create(rd.recording)
         recorder.log.metadata("run", {"structure": str(structure), "seed": str(plan.seed),
                                       "resolved": json.dumps(plan.resolved())})
@@ -48,8 +55,28 @@ def start(structure: Path, *, out: Path | None, run_dir: Path | None, seed: int 
         rd.unlock()  # _execute owns the lock from here on; before it, release it ourselves
         log.close()
         raise
-    _execute(plan, rd, (executor, workers, address), recorder, ({}, {}), progress, log)
+    _execute(plan, rd, (executor, workers, address), recorder, (reused, {}), progress, log)
     return rd
+
+
+def reusable_rollouts(plan: Plan, path: Path) -> tuple[dict, dict]:
+    """Another run's recorded rollouts, by (step, index), and where they came from. A rollout's
+    cost is a function of the task, its state and parameters and its generator, which the root
+    seed, the step and the index fix: so the other run must have this run's performer, task
+    options and seed, and the runner takes a rollout only where the step asks for its state and
+    parameters bit for bit. Test points are not taken (a step that learns differently has other
+    mixes at the same rollout counts). The costs are the other run's, walked by its code: reuse
+    a run recorded by the same task code (its git revision is kept in run.json)."""
+    other = RunDir.open(path, lock=False)
+    info, theirs = other.info(), load_plan(other)
+    what = {"performer": (theirs.performer, plan.performer), "task options": (theirs.task_options, plan.task_options),
+            "seed": (theirs.seed, plan.seed)}
+    differ = [f"{name} ({a!r} there, {b!r} here)" for name, (a, b) in what.items() if a != b]
+    if differ:
+        raise StructureError(f"--reuse {path}: its {'; '.join(differ)} differ from this run's; its costs "
+                             "would not be this run's (give a run of the same task and seed)")
+    git = (info.provenance.get("git") or {}).get("commit") or "unknown"
+    return recorded(other.recording)[0], {"run": str(Path(path).resolve()), "run_id": info.run_id, "git": git}
 
 
 def check_before_running(plan: Plan) -> None:
@@ -128,6 +155,8 @@ def resume(path: Path, *, workers: int | None, argv: list[str], progress: bool |
             return rd
         check_before_running(plan)
         replay = recorded(rd.recording)
+        if info.reused is not None:
+            replay = ({**_still_reusable(plan, info.reused, log), **replay[0]}, replay[1])
         told = rd.rollout_counts([s.id for s in plan.learn_steps])
         lost = missing_rollouts(replay[0], told)
         recorder = RunRecorder.reopen(rd.recording, keep_for_resume(rd))
@@ -154,6 +183,20 @@ def resume(path: Path, *, workers: int | None, argv: list[str], progress: bool |
                 "(`f3l inspect` will say so)")
     _execute(plan, rd, (executor, workers, address), recorder, replay, progress, log)
     return rd
+
+
+def _still_reusable(plan: Plan, source: dict, log: ConsoleLog) -> dict:
+    """On resume, the rollouts of the run a run was started to reuse, if it is still there."""
+    try:
+        rollouts, now = reusable_rollouts(plan, Path(source["run"]))
+    except (RunDirError, StructureError) as exc:
+        log.say(f"note: the run this one reuses cannot be read any more ({exc}); its rollouts are walked anew")
+        return {}
+    if now["run_id"] != source["run_id"]:
+        log.say(f"note: {source['run']} is another run now (run id {now['run_id']}, was {source['run_id']}); "
+                "its rollouts are walked anew")
+        return {}
+    return rollouts
 
 
 def _execute(plan: Plan, rd: RunDir, where: tuple[str, int | None, str | None], recorder: RunRecorder, replay,
