@@ -11,6 +11,7 @@ what the step asks for again, bit for bit) instead of re-run: the robot's time i
 
 from __future__ import annotations
 
+import bisect
 import logging
 import time
 from collections import deque
@@ -58,6 +59,12 @@ class Runner:
         self.log = log  # the run's console log: a failing task's traceback is kept there
         self.frame = TaskFrame(plan)
         self.replayed = 0
+        # per step, the indices of the recorded rollouts it may still replay (the ETA leaves them
+        # out), until one is not what the step asks for: from there on the step walks anew
+        self._recorded: dict[str, list[int]] = {}
+        for sid, index in sorted(self.replay_rollouts):
+            self._recorded.setdefault(sid, []).append(index)
+        self.diverged: set[str] = set()
         self.evaluated = 0  # rollouts sent to the executor in this session (for the ETA)
         self.tracebacks = 0  # failing rollouts whose traceback went to the console log
         self.warned_global_rng = False  # said once a session, at the first rollout that drew from it
@@ -83,8 +90,15 @@ class Runner:
                     del active[sid]
                     completed.add(sid)
             if self.progress:
-                self.progress.overall(self.evaluated, rollouts_left(self.plan, completed,
-                                                                    {s: a.loop for s, a in active.items()}))
+                loops = {s: a.loop for s, a in active.items()}
+                left = rollouts_left(self.plan, completed, loops) - self.replayable_left(completed, loops)
+                self.progress.overall(self.evaluated, max(left, 0.0))
+
+    def replayable_left(self, completed: set, loops: dict) -> int:
+        """Recorded rollouts the unfinished steps have yet to reach, as if each asked for them all
+        (a step stops counting at its first recorded rollout that it asks for otherwise)."""
+        return sum(len(indices) - bisect.bisect_left(indices, loops[sid].rollouts if sid in loops else 0)
+                   for sid, indices in self._recorded.items() if sid not in completed and sid not in self.diverged)
 
     def _start_ready(self, completed: set, active: dict) -> None:
         changed = True
@@ -168,11 +182,15 @@ class Runner:
             absolute = self.frame.absolute(batch.offsets)
             for j, index in enumerate(batch.indices):
                 seen = self.replay_rollouts.get((step_id, index))
-                if seen is not None and seen["state"] == self._named(self.plan.states, batch.states[j]) \
+                if seen is None:
+                    continue
+                if seen["state"] == self._named(self.plan.states, batch.states[j]) \
                         and seen["parameters"] == self._named(self.plan.parameters, absolute[j]):
                     futures[j] = finished(Outcome(seen["cost"], seen["error"], seen["wall_s"], seen.get("info"),
                                                seen.get("traceback")))
                     self.replayed += 1
+                else:
+                    self.diverged.add(step_id)
         todo = [j for j, f in enumerate(futures) if f is None]
         self.evaluated += len(todo)
         if todo:

@@ -2,6 +2,7 @@
 the very same ones, and the run ends as a run that walked them all would."""
 
 import json
+import re
 import signal
 import subprocess
 import time
@@ -34,6 +35,24 @@ def test_a_run_that_reuses_walks_only_what_it_asks_anew_and_learns_what_a_fresh_
     info = json.loads(tools.f3l("inspect", tmp_path / "reusing", "--json").stdout)
     assert info["reused"]["run"] == str((tmp_path / "first").resolve())
     assert f"reuses the rollouts of {(tmp_path / 'first').resolve()}" in tools.f3l("inspect", tmp_path / "reusing").stdout
+
+
+def _first_left(run_dir) -> float:
+    """The "~N to go" of the run's first progress line in its console log."""
+    line = next(x for x in (run_dir / "console.log").read_text().splitlines() if " to go, ETA " in x)
+    return float(re.search(r"~(\d+) to go", line).group(1))
+
+
+def test_a_reusing_run_s_eta_counts_only_what_it_will_walk(tmp_path, tools):
+    structure = tools.write_structure(tmp_path / "user", samples=60)
+    env = {**tools.ENV, "F3L_PROGRESS_EVERY": "0.001"}
+    for name, extra in {"first": [], "tests-only": ["--reuse", tmp_path / "first", "--set",
+                                                      "defaults.testPlacement=centres"]}.items():
+        subprocess.run([*tools.F3L, "run", str(structure), "--run-dir", str(tmp_path / name), *map(str, extra)],
+                       check=True, capture_output=True, env=env, timeout=180)
+    walked = len(tools.rollouts(tmp_path / "first"))
+    # the first run had every rollout to walk; the second only its tests (3 points per curve point)
+    assert _first_left(tmp_path / "first") > walked / 2 > 4 * _first_left(tmp_path / "tests-only")
 
 
 @pytest.mark.parametrize("option, named", [(["--seed", "4"], "seed"),
