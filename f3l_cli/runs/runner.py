@@ -64,7 +64,7 @@ class Runner:
         self._recorded: dict[str, list[int]] = {}
         for sid, index in sorted(self.replay_rollouts):
             self._recorded.setdefault(sid, []).append(index)
-        self.diverged: set[str] = set()
+        self._diverged: set[str] = set()
         self.evaluated = 0  # rollouts sent to the executor in this session (for the ETA)
         self.tracebacks = 0  # failing rollouts whose traceback went to the console log
         self.warned_global_rng = False  # said once a session, at the first rollout that drew from it
@@ -91,14 +91,14 @@ class Runner:
                     completed.add(sid)
             if self.progress:
                 loops = {s: a.loop for s, a in active.items()}
-                left = rollouts_left(self.plan, completed, loops) - self.replayable_left(completed, loops)
+                left = rollouts_left(self.plan, completed, loops) - self._replayable_left(completed, loops)
                 self.progress.overall(self.evaluated, max(left, 0.0))
 
-    def replayable_left(self, completed: set, loops: dict) -> int:
+    def _replayable_left(self, completed: set, loops: dict) -> int:
         """Recorded rollouts the unfinished steps have yet to reach, as if each asked for them all
         (a step stops counting at its first recorded rollout that it asks for otherwise)."""
         return sum(len(indices) - bisect.bisect_left(indices, loops[sid].rollouts if sid in loops else 0)
-                   for sid, indices in self._recorded.items() if sid not in completed and sid not in self.diverged)
+                   for sid, indices in self._recorded.items() if sid not in completed and sid not in self._diverged)
 
     def _start_ready(self, completed: set, active: dict) -> None:
         changed = True
@@ -190,7 +190,7 @@ class Runner:
                                                seen.get("traceback")))
                     self.replayed += 1
                 else:
-                    self.diverged.add(step_id)
+                    self._diverged.add(step_id)
         todo = [j for j, f in enumerate(futures) if f is None]
         self.evaluated += len(todo)
         if todo:

@@ -155,10 +155,10 @@ def resume(path: Path, *, workers: int | None, argv: list[str], progress: bool |
             return rd
         check_before_running(plan)
         replay = recorded(rd.recording)
+        told = rd.rollout_counts([s.id for s in plan.learn_steps])
+        lost = missing_rollouts(replay[0], told)  # from the run's own recording, before any reuse
         if info.reused is not None:
             replay = ({**_still_reusable(plan, info.reused, log), **replay[0]}, replay[1])
-        told = rd.rollout_counts([s.id for s in plan.learn_steps])
-        lost = missing_rollouts(replay[0], told)
         recorder = RunRecorder.reopen(rd.recording, keep_for_resume(rd))
         sessions = info.sessions + [{"argv": argv, "started": utc_now(), "workers": workers,
                                      "executor": executor, "resumed_from": info.status}]
