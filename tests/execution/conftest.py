@@ -2,8 +2,10 @@
 
 import json
 import os
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -44,6 +46,20 @@ def f3l(*args, check=True, timeout=180):
     return proc
 
 
+def kill_when(args, path: Path, delay: float = 0.0) -> tuple[int, str]:
+    """`f3l ARGS` as a subprocess, killed with -9 ``delay`` s after ``path`` appears (or at once if
+    it has not within 60 s, or the process ended first); its return code and stderr."""
+    proc = subprocess.Popen([*F3L, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, env=ENV)
+    end = time.time() + 60
+    while not path.exists() and proc.poll() is None and time.time() < end:
+        time.sleep(0.005)
+    time.sleep(delay)
+    proc.send_signal(signal.SIGKILL)
+    _, err = proc.communicate(timeout=60)
+    return proc.returncode, err
+
+
 def fingerprints(run_dir: Path) -> dict:
     info = json.loads(f3l("inspect", run_dir, "--json").stdout)
     assert info["status"] == "COMPLETED", info["status"]
@@ -59,5 +75,6 @@ def rollouts(run_dir: Path) -> dict:
 @pytest.fixture(scope="session")
 def tools():
     """The helpers above, for the test modules (which cannot import a conftest by name)."""
-    return SimpleNamespace(write_structure=write_structure, f3l=f3l, fingerprints=fingerprints, rollouts=rollouts,
+    return SimpleNamespace(write_structure=write_structure, f3l=f3l, kill_when=kill_when, fingerprints=fingerprints,
+                           rollouts=rollouts,
                            F3L=F3L, ENV=ENV)

@@ -3,9 +3,7 @@ the very same ones, and the run ends as a run that walked them all would."""
 
 import json
 import re
-import signal
 import subprocess
-import time
 
 import pytest
 
@@ -72,16 +70,9 @@ def test_a_reusing_run_killed_before_it_took_all_resumes_and_still_takes_them(tm
     tools.f3l("run", structure, "--run-dir", tmp_path / "first")
     run_dir = tmp_path / "reusing"
     # the tests are walked anew (10 walks of 3 points every 60 rollouts): slow enough to be killed in
-    proc = subprocess.Popen([*tools.F3L, "run", str(structure), "--run-dir", str(run_dir), "--reuse",
-                             str(tmp_path / "first"), "--set", "defaults.testRepeats=10"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=tools.ENV)
-    checkpoint = run_dir / "steps" / "1" / "checkpoint.npz"
-    end = time.time() + 60
-    while not checkpoint.exists() and proc.poll() is None and time.time() < end:
-        time.sleep(0.005)
-    proc.send_signal(signal.SIGKILL)
-    proc.communicate(timeout=60)
-    assert proc.returncode == -9, "the run finished before the kill"
+    rc, err = tools.kill_when(["run", structure, "--run-dir", run_dir, "--reuse", tmp_path / "first",
+                               "--set", "defaults.testRepeats=10"], run_dir / "steps" / "1" / "checkpoint.npz")
+    assert rc == -9, f"the run finished before the kill: {err}"
     tools.f3l("resume", run_dir)
     assert tools.fingerprints(run_dir) == tools.fingerprints(tmp_path / "first")
     assert _wall(tools, run_dir) == _wall(tools, tmp_path / "first")  # not one rollout walked again

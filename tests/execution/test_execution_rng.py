@@ -3,9 +3,6 @@ depends on that rollout alone, whatever the worker count, the batch packing, or 
 run was killed with -9 and resumed. (The Ray executor: test_execution_ray.py.)"""
 
 import random
-import signal
-import subprocess
-import time
 
 import numpy as np
 import pytest
@@ -88,18 +85,6 @@ def test_sample_repeats_walk_each_sample_with_generators_of_their_own(tmp_path, 
                 [generator(task_seed(3, step, TASK_STREAM, first + r)).random() for r in range(3)]
 
 
-def _kill_after(tools, args, delay, run_dir):
-    proc = subprocess.Popen([*tools.F3L, *map(str, args)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, env=tools.ENV)
-    end = time.time() + 60
-    while not (run_dir / "recording.mcap").exists() and proc.poll() is None and time.time() < end:
-        time.sleep(0.01)
-    time.sleep(delay)
-    proc.send_signal(signal.SIGKILL)
-    _, err = proc.communicate(timeout=60)
-    return proc.returncode, err
-
-
 @pytest.mark.thorough  # the draws across one kill: test_runs_runner; across real kill -9 cycles: here
 def test_three_kill9_and_resume_cycles_end_with_the_uninterrupted_result(tmp_path, tools):
     structure = tools.write_structure(tmp_path / "user", samples=160, options="{sleep_s: 0.01}")
@@ -107,12 +92,12 @@ def test_three_kill9_and_resume_cycles_end_with_the_uninterrupted_result(tmp_pat
     tools.f3l("run", structure, "--run-dir", tmp_path / "reference", "--workers", 2, *batch)
     rng = random.Random(9)
     run_dir = tmp_path / "killed"
-    rc, err = _kill_after(tools, ["run", structure, "--run-dir", run_dir, "--workers", 1, *batch],
-                          rng.uniform(0.2, 0.6), run_dir)
+    rc, err = tools.kill_when(["run", structure, "--run-dir", run_dir, "--workers", 1, *batch],
+                              run_dir / "recording.mcap", rng.uniform(0.2, 0.6))
     kills = [rc]
     while len(kills) < 3 and rc != 0:
-        rc, err = _kill_after(tools, ["resume", run_dir, "--workers", rng.choice([1, 2])], rng.uniform(0.2, 0.6),
-                              run_dir)
+        rc, err = tools.kill_when(["resume", run_dir, "--workers", rng.choice([1, 2])], run_dir / "recording.mcap",
+                                  rng.uniform(0.2, 0.6))
         kills.append(rc)
     assert kills == [-9, -9, -9], err  # each process was killed before it finished
     tools.f3l("resume", run_dir, "--workers", 2)
