@@ -66,14 +66,22 @@ class SearchSettings(_Model):
     hintCost: float | None = Field(None, gt=0, allow_inf_nan=False, description="The cost each winner is "
                                    "trained with as a hint (default: its mean measured cost). Lower is "
                                    "trusted more: a hint moves the mean by about 1 / (1 + lambda · cost).")
+    checkBetween: int = Field(0, ge=0, le=20, description="Walks of the hinted mix, the current mix and "
+                              "each corner's winning move, at the centre of every cell of search points "
+                              "beside a winning move, once the winners are known; where another than the "
+                              "hinted mix walks best, it becomes a hint there too (0: no check).")
 
     @model_validator(mode="after")
-    def _rechecks_to_spread(self):
+    def _consistent(self):
         if self.recheckWithin and not self.recheck:
             raise PydanticCustomError(
                 "recheck_within_without_rechecks", "recheckWithin {within} places rechecks around their "
                 "points, but recheck is 0; set recheck to 1 or more, or drop recheckWithin",
                 {"within": f"{self.recheckWithin:g}"})
+        if self.checkBetween and self.states < 2:
+            raise PydanticCustomError(
+                "check_between_one_point", "checkBetween {k} walks between search points, but states is 1; "
+                "set states to 2 or more, or drop checkBetween", {"k": self.checkBetween})
         return self
 
     def points(self, ranges) -> int:
@@ -84,6 +92,12 @@ class SearchSettings(_Model):
         """The most rechecks the search walks at so many points: each point's incumbent and
         finalists, ``recheck`` times each."""
         return points * (self.finalists + 1) * self.recheck
+
+    def checks(self, ranges) -> int:
+        """The most walks ``checkBetween`` adds over a step's ranges: at every cell's centre the
+        hinted and the current mix and each corner's winner, ``checkBetween`` times each."""
+        free = sum(lo != hi for lo, hi in ranges)
+        return (2 + 2 ** free) * self.checkBetween * (self.states - 1) ** free
 
     def round_of(self, candidate: int) -> int:
         """The round of the first walks a candidate belongs to (0 with one round)."""

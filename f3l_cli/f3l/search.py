@@ -28,7 +28,15 @@ training states (``search: {rollouts, states, spread, ...}``, `SearchSettings`):
    draw the rechecks guard against); with a ``margin``, a move wins only if its mean is below
    (1 − margin) × the incumbent's, so that gains within the walks' noise keep the current gait
    (three walks cannot tell a gait that never falls from one that falls one time in three, and
-   neighbouring points' different moves blend into gaits nobody walked).
+   neighbouring points' different moves blend into gaits nobody walked);
+5. with ``checkBetween`` K, the mix these hints make is judged where no search walk walked: at
+   the centre of every cell of search points with a winning move among its corners, that mix,
+   the current mix and each corner's winning move are walked K times each. Where one of the
+   others has the lowest mean cost, it becomes a hint at the cell's centre too: neighbouring
+   winners can be unlike gaits (step 1's uphill winners 0.045 apart moved the hip +21° and
+   -9°), and their blend, which the policy walks between them, can fall where either of them
+   walks (notebook section 23). The check is one pass: the mix between a cell's centre and its
+   corners is again a blend nobody walked.
 
 Every search rollout is one of the step's rollouts, drawn from the seed tree, recorded,
 counted, checkpointed and replayed on resume like the others; the search's state is the costs
@@ -37,6 +45,7 @@ it has seen (the candidates are drawn again from their seeds).
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable
 
 import numpy as np
@@ -60,6 +69,15 @@ class Search:
         self._spreads: list[np.ndarray] | float = spread if not isinstance(spread, dict) else [
             np.array([spread[n] for n in names]) for names in parameters]
         self.costs = [[] for _ in range(settings.rollouts)]
+        #: with ``checkBetween``, the centres of the cells the points span, and each cell's corners
+        self.cells: np.ndarray = np.zeros((0, points.shape[1]))
+        self._corners: list[list[int]] = []
+        if settings.checkBetween:
+            self.cells, self._corners = _cells(ranges, settings.states)
+        #: what a cell's centre walks, by slot: the current mix, the hinted mix, corner j's winner
+        self._per_cell = 2 + 2 ** sum(lo != hi for lo, hi in ranges)
+        #: the walked costs of each cell's slots, cell by cell (`check_slot`)
+        self.between: list[list[float]] = [[] for _ in range(self._per_cell * len(self.cells))]
 
     @property
     def costs(self) -> list[list[float]]:
@@ -76,6 +94,26 @@ class Search:
     # -- the plan: which candidate each search rollout walks ------------------------------------
     def point(self, candidate: int) -> int:
         return self._slot(candidate)[0]
+
+    def check_slot(self, candidate: int) -> tuple[int, int] | None:
+        """(cell, slot) of a check between the points, numbered from ``rollouts`` on, cell by cell:
+        slot 0 the current mix, 1 the hinted mix, 2 + j the winner of the cell's corner j; None
+        for a move or an incumbent."""
+        s = candidate - self.settings.rollouts
+        return None if s < 0 else divmod(s, self._per_cell)
+
+    def check_move(self, cell: int, slot: int) -> list[np.ndarray] | None:
+        """A check's move from the current mix: none for the current mix, the winner's for a
+        corner's, None for the hinted mix (its move is the hints', which the step works out)."""
+        if slot == 1:
+            return None
+        if slot == 0:
+            return [np.zeros(g) for g in self.dims]
+        return self.residuals(self._winner_at()[self._corners[cell][slot - 2]])
+
+    def _winner_at(self) -> dict[int, int]:
+        """Each point's winning candidate (points without a walk have none)."""
+        return {self.point(k): k for k, _ in self.winners()}
 
     def _slot(self, candidate: int) -> tuple[int, int]:
         """(point, move number) of a candidate: point k mod P with move k div P, except in a
@@ -131,6 +169,9 @@ class Search:
         first, each = self.settings.rollouts, self.settings.recheck
         rows = []
         for t, k in enumerate(candidates, told):
+            if (check := self.check_slot(k)) is not None:
+                rows.append(self.cells[check[0]])
+                continue
             p = self.point(k)
             spread = t >= first and self.settings.recheckWithin
             rows.append(self._recheck_state(p, (t - first) % each) if spread else self.points[p])
@@ -184,29 +225,74 @@ class Search:
         best = [k for p in range(len(self.points)) for k in self._finalists_of(p)]
         return [k for k in best for _ in range(self.settings.recheck)]
 
+    def _checks(self) -> list[int]:
+        """The checks between the points, in walking order: cell by cell, ``checkBetween`` times
+        the current mix, the hinted mix and each corner's winning move in turn (a move once,
+        where corners share it); only cells with a winning move at a corner (elsewhere the hints
+        are the current mix)."""
+        winner, first = self._winner_at(), self.settings.rollouts
+        out = []
+        for c, corners in enumerate(self._corners):
+            moves: dict[tuple, int] = {}  # a winning move and its first corner: one slot per move
+            for j, p in enumerate(corners):
+                if p in winner and self._slot(winner[p])[1]:
+                    moves.setdefault(tuple(np.concatenate(self.residuals(winner[p]))), j)
+            if moves:
+                slots = [0, 1] + [2 + j for j in moves.values()]
+                out += [first + c * self._per_cell + j for _ in range(self.settings.checkBetween) for j in slots]
+        return out
+
     def schedule(self, told: int) -> list[int]:
         """The candidates of the search rollouts from the `told`-th on, as far as they are known:
         a round's first walks once the rounds before it are told, the rechecks once every first
-        walk is told."""
+        walk is told, the checks between the points once every recheck is (they walk the winners'
+        hints)."""
         first = self.settings.rollouts
         if told < first:
             return list(range(told, min(first, self.settings.round_start(self.settings.round_of(told) + 1))))
-        return self._finalists()[told - first:]
+        rechecks = self._finalists()
+        if told < first + len(rechecks):
+            return rechecks[told - first:]
+        return self._checks()[told - first - len(rechecks):]
 
     @property
     def size(self) -> int:
-        """Every rollout the search takes: its first walks and all the rechecks."""
-        return self.settings.rollouts + self.settings.rechecks(len(self.points))
+        """The most rollouts the search takes: its first walks, all the rechecks and checks."""
+        return self.settings.rollouts + self.settings.rechecks(len(self.points)) + self.settings.checkBetween * len(
+            self.between)
 
     def total(self, told: int) -> int | None:
-        """How many rollouts the search takes (None until its first walks are all told)."""
+        """How many rollouts the search takes (None until its first walks are all told, and with
+        ``checkBetween`` until its rechecks are)."""
         first = self.settings.rollouts
-        return None if told < first else first + len(self._finalists())
+        if told < first:
+            return None
+        rechecked = first + len(self._finalists())
+        if not self.settings.checkBetween:
+            return rechecked
+        return None if told < rechecked else rechecked + len(self._checks())
 
     # -- results ---------------------------------------------------------------------------------
     def tell(self, candidate: int, cost: float | None) -> None:
         if cost is not None:
-            self.costs[candidate].append(float(cost))
+            check = self.check_slot(candidate)
+            walks = self.costs[candidate] if check is None else self.between[candidate - self.settings.rollouts]
+            walks.append(float(cost))
+
+    def between_winners(self) -> list[tuple[int, int, float]]:
+        """(cell, slot, mean cost) of each checked cell where another walk than the hinted mix's
+        had the lowest mean cost (the hinted mix wins ties; a cell whose hinted mix did not walk
+        keeps it): that walk becomes a hint at the cell's centre."""
+        out = []
+        for c in range(len(self.cells)):
+            slots = self.between[c * self._per_cell:(c + 1) * self._per_cell]
+            if not slots[1]:
+                continue
+            means = [(float(np.mean(w)), j) for j, w in enumerate(slots) if w]
+            best = min(means, key=lambda m: (m[0], m[1] != 1))
+            if best[1] != 1:
+                out.append((c, best[1], best[0]))
+        return out
 
     def winners(self) -> list[tuple[int, float]]:
         """(candidate, mean cost) of each point that had a walk: the lowest mean cost there, among
@@ -226,6 +312,22 @@ class Search:
                 cost, best = incumbent[0], p
             out.append((best, cost))
         return out
+
+
+def _cells(ranges: np.ndarray, n: int) -> tuple[np.ndarray, list[list[int]]]:
+    """The centres of the cells that a grid of n points per free state variable spans (a pinned
+    state stays at its value), in the grid's product order, and each cell's corners (indices of
+    the grid's points)."""
+    free = [lo != hi for lo, hi in ranges]
+    axes = [lo + (np.arange(n - 1) + 0.5) * (hi - lo) / (n - 1) if f else np.array([lo])
+            for (lo, hi), f in zip(ranges, free)]
+    shape = [n if f else 1 for f in free]
+    centres, corners = [], []
+    for index in itertools.product(*(range(len(a)) for a in axes)):
+        centres.append([a[i] for a, i in zip(axes, index)])
+        around = itertools.product(*((i, i + 1) if f else (i,) for i, f in zip(index, free)))
+        corners.append([int(np.ravel_multi_index(c, shape)) for c in around])
+    return np.array(centres, dtype=float).reshape(-1, len(ranges)), corners
 
 
 def _shares(n: int, weights: list[float]) -> list[int]:

@@ -156,6 +156,7 @@ class RolloutLoop:
         self._state_cols = [[plan.states.index(s) for s in self._signature(u.primitive)[0]] for u in step.learn]
         self._outstanding_rng: list[dict] | None = None
         self.search: Search | None = None
+        self._hinted: list | None = None  # the units as the search's winners would leave them (checkBetween)
         self.searched, self.search_over = 0, True
         if self.settings.search is not None:
             self.search = Search(self.settings.search, test_grid(plan, step, self.settings.search.states),
@@ -241,25 +242,54 @@ class RolloutLoop:
         candidates = search.schedule(self.searched)[: min(self.settings.batchSize, self.max_rollouts - self.rollouts)]
         indices = tuple(range(self.rollouts, self.rollouts + len(candidates)))
         states = search.states(self.searched, candidates)
-        moves = [search.residuals(k) for k in candidates]
+        moves = [self._move(k, s) for k, s in zip(candidates, states)]
         residuals = [np.array([m[u] for m in moves]) for u in range(len(self.units))]
         offsets = self._mix(states, residuals, around_mean=True)
         seeds = tuple(task_seed(self.plan.seed, self.step.id, TASK_STREAM, i) for i in indices)
         return Batch(indices, states, tuple(residuals), offsets, self.frame.jobs(states, offsets), seeds,
                      search=tuple(candidates))
 
+    def _move(self, candidate: int, state: np.ndarray) -> list[np.ndarray]:
+        """Each learned unit's move from its mean for a search candidate: the candidate's own, or
+        for a check between the points its own (`Search.check_move`) or the hinted mix's."""
+        check = self.search.check_slot(candidate)
+        if check is None:
+            return self.search.residuals(candidate)
+        move = self.search.check_move(*check)
+        if move is not None:
+            return move
+        if self._hinted is None:
+            self._hinted = [unit_from_state_dict(*u.state_dict()) for u in self.units]
+            self._train_hints(self._hinted, self._winner_hints())
+        s = state[None, :]
+        return [(h.mean(s[:, cols]) - u.mean(s[:, cols]))[0]
+                for u, h, cols in zip(self.units, self._hinted, self._state_cols)]
+
+    def _winner_hints(self) -> list[tuple[np.ndarray, list[np.ndarray], float]]:
+        """(state, each unit's move, cost) of each point's winner: its move at the point."""
+        search = self.search
+        return [(search.points[search.point(k)], search.residuals(k), search.settings.hintCost or cost)
+                for k, cost in search.winners()]
+
+    def _train_hints(self, units: list, hints: list[tuple[np.ndarray, list[np.ndarray], float]]) -> None:
+        """Each hint trains every unit: the unit's mean at the hint's state plus the hint's move."""
+        if not hints:
+            return
+        states = np.array([h[0] for h in hints])
+        costs = np.array([h[2] for h in hints])
+        for i, (u, cols) in enumerate(zip(units, self._state_cols)):
+            s = states[:, cols]
+            u.train_hints(s, u.mean(s) + np.array([h[1][i] for h in hints]), costs)
+
     def _end_search(self) -> None:
         """Each point's winner becomes a hint of every learned unit: the unit's mean there plus
-        the winner's move, at the winner's mean cost (or ``hintCost``)."""
+        the winner's move, at the winner's mean cost (or ``hintCost``); with ``checkBetween``, at
+        each cell's centre where another walk than the hinted mix's walked best, that one too."""
         search = self.search
-        winners = search.winners()
-        if winners:
-            states = search.points[[search.point(k) for k, _ in winners]]
-            costs = np.array([search.settings.hintCost or cost for _, cost in winners])
-            for i, (u, cols) in enumerate(zip(self.units, self._state_cols)):
-                s = states[:, cols]
-                moves = np.array([search.residuals(k)[i] for k, _ in winners])
-                u.train_hints(s, u.mean(s) + moves, costs)
+        between = [(search.cells[c], search.check_move(c, j), search.settings.hintCost or cost)
+                   for c, j, cost in search.between_winners()]
+        self._train_hints(self.units, self._winner_hints() + between)
+        self._hinted = None
         self.start_samples = [u.n_samples for u in self.units]  # samplesToStop counts the sampled rollouts
         self.search_over = True
 
@@ -369,7 +399,8 @@ class RolloutLoop:
                 "units": metas, "rollouts": self.rollouts, "failed": self.failed, "rejected": self.rejected,
                 "start_samples": self.start_samples, "curve": self.curve, "next_test": self.next_test}
         if self.search is not None:
-            meta["search"] = {"costs": self.search.costs, "told": self.searched, "over": self.search_over}
+            meta["search"] = {"costs": self.search.costs, "told": self.searched, "over": self.search_over,
+                              "between": self.search.between}
         return arrays, meta
 
     def _restore(self, arrays: dict, meta: dict) -> None:
@@ -385,4 +416,6 @@ class RolloutLoop:
         if self.search is not None:
             saved = meta["search"]
             self.search.costs = [[float(c) for c in costs] for costs in saved["costs"]]
+            if "between" in saved:  # a checkpoint from before checkBetween has none
+                self.search.between = [[float(c) for c in costs] for costs in saved["between"]]
             self.searched, self.search_over = int(saved["told"]), bool(saved["over"])

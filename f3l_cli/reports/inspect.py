@@ -78,19 +78,22 @@ def _search(step) -> dict | None:
     search = step.settings.search
     if search is None:
         return None
-    return {"walks": search.rollouts, "rounds": search.rounds, "rechecks": search.rechecks(search.points(step.ranges))}
+    return {"walks": search.rollouts, "rounds": search.rounds, "rechecks": search.rechecks(search.points(step.ranges)),
+            "checks": search.checks(step.ranges)}
 
 
 def _search_line(search: dict) -> str:
     rounds = f" in {search['rounds']} rounds" if search["rounds"] > 1 else ""
-    return f"; a search of {search['walks']} walks{rounds} and {search['rechecks']} rechecks first"
+    checks = f" and at most {search['checks']} checks between its points" if search["checks"] else ""
+    return f"; a search of {search['walks']} walks{rounds} and {search['rechecks']} rechecks{checks} first"
 
 
 def _search_progress(checkpoint: dict, search: dict) -> str:
-    """Where a step's search stands: its round, or its rechecks."""
+    """Where a step's search stands: its round, or its rechecks (and checks between its points)."""
     told, walks, rounds = checkpoint["searched"], search["walks"], search["rounds"]
     if told >= walks:
-        return f", searching: {told - walks} of at most {search['rechecks']} rechecks"
+        what = "rechecks and checks" if search["checks"] else "rechecks"
+        return f", searching: {told - walks} of at most {search['rechecks'] + search['checks']} {what}"
     where = f"round {checkpoint['search_round'] + 1} of {rounds}, " if rounds > 1 else ""
     return f", searching: {where}{told} of {walks} first walks"
 

@@ -58,7 +58,7 @@ def rollouts_left(plan, completed: set, loops: dict) -> float:
         free = sum(lo != hi for lo, hi in step.ranges)
         if st.search is not None:
             s = st.search
-            rollouts += max(s.rollouts + s.rechecks(s.points(step.ranges)) - searched, 0)
+            rollouts += max(s.rollouts + s.rechecks(s.points(step.ranges)) + s.checks(step.ranges) - searched, 0)
         if st.testEvery:
             rollouts += (math.ceil(rollouts / st.testEvery) + 1) * st.testStates ** free * st.testRepeats
         left += rollouts

@@ -315,6 +315,111 @@ def test_the_winners_become_hints_of_every_learned_unit():
     assert loop.new_samples >= 60 and loop.done
 
 
+CENTRES = [(-0.075, -0.05), (-0.075, 0.05), (0.075, -0.05), (0.075, 0.05)]  # the 3 x 3 grid's cells
+CORNERS = [[0, 1, 3, 4], [1, 2, 4, 5], [3, 4, 6, 7], [4, 5, 7, 8]]  # their points, s_frontal-major
+
+
+def penalty(search, state, offsets) -> float:
+    """What the synthetic task adds at the cells' centres in these tests: at (-0.075, -0.05) 5 to
+    every moved mix (the current mix, the defaults, walks best), at (-0.075, 0.05) 5 to the
+    hinted mix alone (a move that is no search candidate's)."""
+    if not np.any(offsets != 0) or not np.allclose(state[0], -0.075, rtol=0, atol=1e-12):
+        return 0.0
+    if state[1] < 0:
+        return 5.0
+    moves = [np.concatenate(search.residuals(k)) for k, _ in search.winners()]
+    return 5.0 * (not any(np.allclose(offsets, m, rtol=0, atol=1e-12) for m in moves))
+
+
+def checked_between(penalised=True, whole_step=False, restore_at: int | None = None):
+    """A search with checkBetween 2 on the synthetic task (`penalty` added where penalised),
+    walked to the end of the search or of the step, in a loop restored from a checkpoint taken at
+    the `restore_at`-th search walk if given. The loop and the search walks told: (state,
+    offsets, cost)."""
+    plan = plan_of(STRUCTURE.replace("hintCost: 0.001}", "hintCost: 0.001, checkBetween: 2}"))
+    loop = RolloutLoop(plan, plan.step("1"), {}, TaskFrame(plan))
+    task, walks = SyntheticRobot(), []
+    from f3l_cli.tasks.rollout import Outcome
+    while not (loop.done if whole_step else loop.search_over):
+        if loop.searched == restore_at and not loop.search_over:
+            arrays, meta = loop.state_dict()
+            meta = json.loads(json.dumps(meta, default=lambda v: v.to_json() if hasattr(v, "to_json") else list(v)))
+            loop, restore_at = RolloutLoop(plan, plan.step("1"), {}, TaskFrame(plan), restore=(arrays, meta)), None
+        batch = loop.ask()
+        costs = [task.cost(np.array(s), np.array(p)) + (penalised and penalty(loop.search, np.array(s), o))
+                 for (s, p), o in zip(batch.jobs, batch.offsets)]
+        walks += [(batch.states[i].copy(), batch.offsets[i].copy(), c) for i, c in enumerate(costs) if batch.search]
+        loop.tell(batch, [Outcome(c, None, 0.0) for c in costs])
+    return loop, walks
+
+
+def test_checks_between_walk_the_mixes_and_the_corners_moves_at_the_centres_and_hint_the_best():
+    """After the rechecks, each cell with a winning move at a corner walks at its centre, twice
+    each, the current mix (the defaults), the mix the winners' hints make (an independent unit told
+    the same hints) and each corner's winning move; where another than the hinted mix walked best,
+    it is hinted at the cell's centre too (the units' end recomputed here with fresh units)."""
+    loop, walks = checked_between()
+    search = loop.search
+    winners = search.winners()
+    np.testing.assert_allclose(search.cells, CENTRES, atol=1e-15)
+    winner_at = {k % 9: k for k, _ in winners}
+    corner_moves = [{tuple(np.concatenate(search.residuals(winner_at[p]))) for p in CORNERS[c]
+                     if p in winner_at and winner_at[p] >= 9} for c in range(4)]
+    checked = [c for c in range(4) if corner_moves[c]]
+    assert len(walks) == 64 + 54 + 2 * sum(2 + len(corner_moves[c]) for c in checked)
+    checks = walks[64 + 54:]
+    points = search.points[[k % 9 for k, _ in winners]]
+    fresh = []
+    for i, (learned, cols) in enumerate(zip(plan_of().step("1").learn, ([0], [1]))):
+        unit = CrKRPlusPlus(learned.settings, seed=0)
+        unit.train_hints(points[:, cols], np.array([search.residuals(k)[i] for k, _ in winners]),
+                         np.full(len(winners), 0.001))
+        fresh.append((unit, cols))
+    expected_hints = []
+    for c in checked:
+        state = np.array([CENTRES[c]])
+        hinted = tuple(np.concatenate([u.mean(state[:, cols])[0] for u, cols in fresh]))
+        walked: dict[tuple, list[float]] = {}
+        for s, o, cost in checks:
+            if np.allclose(s, CENTRES[c], rtol=0, atol=1e-12):
+                key = next((m for m in [hinted, *corner_moves[c]] if np.allclose(o, m, rtol=0, atol=1e-12)),
+                           tuple(o))
+                walked.setdefault(key, []).append(cost)
+        zero = (0.0,) * 4
+        assert sorted(walked) == sorted([zero, hinted, *corner_moves[c]]) and all(len(w) == 2 for w in walked.values())
+        best = min(walked, key=lambda m: (np.mean(walked[m]), m != hinted))
+        if best != hinted:
+            expected_hints.append((c, np.array(best)))
+    got = {c: j for c, j, _ in search.between_winners()}
+    assert sorted(got) == [c for c, _ in expected_hints]
+    cells = dict(expected_hints)
+    assert 0 in cells and not np.any(cells[0])  # the current mix walked best where moves cost 5 more
+    assert 1 in cells and np.any(cells[1])  # a corner's move where the hinted mix alone cost 5 more
+    states = np.array([[f, s] for f in np.linspace(-0.15, 0.15, 7) for s in np.linspace(-0.1, 0.1, 5)])
+    for i, (unit, cols) in enumerate(fresh):  # the units end with the winners' hints and the cells'
+        again = CrKRPlusPlus(unit.settings, seed=0)
+        hints = np.vstack([points, np.array(CENTRES)[[c for c, _ in expected_hints]]])
+        part = slice(0, 3) if i == 0 else slice(3, 4)
+        moves = np.vstack([np.array([search.residuals(k)[i] for k, _ in winners]),
+                           np.array([m[part] for _, m in expected_hints])])
+        again.train_hints(hints[:, cols], moves, np.full(len(hints), 0.001))
+        np.testing.assert_allclose(loop.units[i].mean(states[:, cols]), again.mean(states[:, cols]), atol=1e-12)
+        assert not np.allclose(again.mean(states[:, cols]), unit.mean(states[:, cols]), atol=1e-6)
+
+
+def test_a_search_checked_between_its_points_resumes_from_its_checkpoint_as_if_never_stopped():
+    """A checkpoint taken in the middle of the checks, restored into a new loop, ends the step
+    with the units of a loop that was never stopped (the hinted mix is worked out again from the
+    saved costs, and the walks already told are not walked again)."""
+    whole, walks = checked_between(whole_step=True)
+    resumed, again = checked_between(whole_step=True, restore_at=64 + 54 + 3)
+    assert len(walks) > 64 + 54 + 3 and len(again) == len(walks)
+    states = np.array([[f, s] for f in np.linspace(-0.15, 0.15, 7) for s in np.linspace(-0.1, 0.1, 5)])
+    for a, b, cols in zip(whole.units, resumed.units, ([0], [1])):
+        np.testing.assert_array_equal(a.mean(states[:, cols]), b.mean(states[:, cols]))
+    assert resumed.rollouts == whole.rollouts and resumed.done
+
+
 def test_a_spread_per_parameter_draws_each_parameter_within_its_own_half_width():
     widths = {"O_hPitch": 12.0, "O_kPitch": 0.5, "O_aPitch": 4.0, "O_aRoll": 2.0}
     per_name = plan_of(STRUCTURE.replace("spread: 4.0,", "spread: " + json.dumps(widths) + ","))
@@ -351,6 +456,9 @@ def test_a_spread_per_parameter_draws_each_parameter_within_its_own_half_width()
     ("search: {rollouts: 64, states: 3, recheck: 0, recheckWithin: 0.02}  #",
      "recheckWithin 0.02 places rechecks around their points, but recheck is 0"),
     ("search: {rollouts: 64, recheckWithin: -0.02, states: 3,", "search: recheckWithin: "),
+    ("search: {rollouts: 64, states: 1, checkBetween: 2,",
+     "checkBetween 2 walks between search points, but states is 1"),
+    ("search: {rollouts: 64, states: 3, checkBetween: -1,", "search: checkBetween: "),
 ])
 def test_a_search_that_cannot_be_meant_is_refused_by_validate(one_error_line, tmp_path, change, fragment):
     text = STRUCTURE.replace("search: {rollouts: 64, states: 3, spread: 4.0,", change)
@@ -402,3 +510,17 @@ def test_a_run_killed_in_its_search_resumes_bit_identically(tmp_path):
     f3l("resume", run_dir)
     got, info = fingerprints(run_dir)
     assert got == expected and info["status"] == "COMPLETED"
+
+
+def test_a_run_with_checks_between_records_them_as_search_rollouts_and_inspect_counts_them(tmp_path):
+    (tmp_path / "s.yaml").write_text(STRUCTURE.replace("hintCost: 0.001}", "hintCost: 0.001, checkBetween: 2}"))
+    f3l("run", tmp_path / "s.yaml", "--run-dir", tmp_path / "run")
+    from f3l_cli.recording.mcap_io import read_messages
+    statuses = [m["status"] for _, _, m in read_messages(tmp_path / "run" / "recording.mcap", ["/f3l/rollout"])]
+    loop, walks = checked_between(penalised=False)  # the same search, driven in process
+    searched = len(walks)
+    assert searched > 64 + 54 and statuses[:searched].count("searched") == searched
+    assert "searched" not in statuses[searched:]
+    shown = f3l("inspect", tmp_path / "run").stdout
+    assert "a search of 64 walks and 54 rechecks and at most 48 checks between its points first" in shown
+
