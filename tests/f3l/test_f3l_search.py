@@ -367,6 +367,7 @@ def test_checks_between_walk_the_mixes_and_the_corners_moves_at_the_centres_and_
                      if p in winner_at and winner_at[p] >= 9} for c in range(4)]
     checked = [c for c in range(4) if corner_moves[c]]
     assert len(walks) == 64 + 54 + 2 * sum(2 + len(corner_moves[c]) for c in checked)
+    assert search.size == 64 + 54 + 2 * 4 * (2 + 4)  # at most: every cell, its corners all moved
     checks = walks[64 + 54:]
     points = search.points[[k % 9 for k, _ in winners]]
     fresh = []
