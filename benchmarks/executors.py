@@ -36,7 +36,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 ROOT = Path(__file__).resolve().parents[1]
 
 from f3l_cli.execution.executor import make_executor  # noqa: E402
-from f3l_cli.f3l.step import TASK_STREAM, task_seed  # noqa: E402
+from f3l_cli.f3l.seeds import TASK_STREAM, task_seed  # noqa: E402
 from f3l_cli.recording.mcap_io import read_messages  # noqa: E402
 from f3l_cli.runs.results import fingerprints  # noqa: E402
 from f3l_cli.runs.session import load_plan, start  # noqa: E402

@@ -2,13 +2,10 @@
 
 Per rollout (``batchSize`` of them per ask, all from the same policy):
 
-1. draw the state uniformly inside the step's ranges, from a generator seeded by
-   (root seed, step, rollout index), so no rollout depends on execution order; the task's own
-   generator for the rollout (when its cost takes ``rng``) has a stream of its own in the same
-   tree, and so has each point of the learning-curve test grid;
-2. each learning unit draws its residual on its own states (mutual learning when several);
-   each fixed primitive answers deterministically (partial learning); combine; add the task
-   defaults;
+1. draw the state uniformly inside the step's ranges, from the seed tree (`f3l.seeds`: the
+   rollout's own stream, as the task's generator and each learning-curve test point have);
+2. each learning unit draws its residual on its own states (mutual learning when several), each
+   fixed primitive answers deterministically (partial learning); combine, add the task defaults;
 3. (the executor runs the rollouts);
 4. tell: in index order, every learning unit is trained with its own residual and the same cost;
    a failed rollout trains nobody.
@@ -19,7 +16,6 @@ The step ends at a batch boundary once every unit has ``samplesToStop`` new samp
 
 from __future__ import annotations
 
-import hashlib
 import itertools
 from dataclasses import dataclass
 
@@ -27,6 +23,7 @@ import numpy as np
 
 from f3l_cli.crkr import unit_from_state_dict
 from f3l_cli.errors import TaskError
+from f3l_cli.f3l import seeds as seed_tree
 from f3l_cli.f3l.curve import CurvePoint, curve_points
 from f3l_cli.f3l.mix import combine_outputs
 from f3l_cli.f3l.operations import new_unit
@@ -38,27 +35,6 @@ from f3l_cli.tasks.rollout import Outcome
 
 CHECKPOINT_FORMAT = "f3l-step-checkpoint"
 CHECKPOINT_VERSION = 1
-# Streams of the seed tree under each step: states, units, the task's generator per rollout,
-# the task's generator per test-grid point; under the pseudo-step "evaluate", grid cells; the
-# search's candidates; where the search's rechecks walk.
-ROLLOUT_STREAM, UNIT_STREAM, TASK_STREAM, TEST_STREAM, EVALUATION_STREAM, SEARCH_STREAM, RECHECK_STREAM = range(7)
-
-
-def step_key(step_id: str) -> int:
-    """A stable integer for a step id, for SeedSequence spawn keys."""
-    return int.from_bytes(hashlib.sha256(step_id.encode()).digest()[:4], "little")
-
-
-def seed_sequence(root: int, step_id: str, stream: int, index: int) -> np.random.SeedSequence:
-    return np.random.SeedSequence(root, spawn_key=(step_key(step_id), stream, index))
-
-
-def task_seed(root: int, step_id: str, stream: int, *index: int) -> tuple[int, ...]:
-    """A task generator's place in the seed tree as plain integers, (root, *spawn key): the
-    executor builds ``SeedSequence(root, spawn_key=...)`` from it where the rollout runs."""
-    return (root, step_key(step_id), stream, *index)
-
-
 @dataclass(frozen=True)
 class UnitVerdict:
     """What one learning unit made of a rollout: kept as a sample, or refused and why."""
@@ -91,7 +67,7 @@ class Batch:
     residuals: tuple[np.ndarray, ...]  # per learning unit, (b, g_u)
     offsets: np.ndarray  # (b, len(plan.parameters)): the combined mix
     jobs: tuple[tuple[tuple, tuple], ...]  # (task-order state, task-order absolute parameters)
-    seeds: tuple[tuple[int, ...], ...]  # per job, the task's generator (task_seed)
+    seeds: tuple[tuple[int, ...], ...]  # per job, the task's generator (seeds.task_seed)
     test: bool = False
     search: tuple[int, ...] = ()  # the search's candidate per rollout, for a batch of the search
     repeats: int = 1  # consecutive rollouts that walk one sample (sampleRepeats)
@@ -161,9 +137,9 @@ class RolloutLoop:
         if self.settings.search is not None:
             self.search = Search(self.settings.search, test_grid(plan, step, self.settings.search.states),
                                  [self._signature(u.primitive)[1] for u in step.learn],
-                                 lambda k: seed_sequence(plan.seed, step.id, SEARCH_STREAM, k),
+                                 lambda k: self._seed(seed_tree.SEARCH_STREAM, k),
                                  ranges=np.array(step.ranges, dtype=float),
-                                 recheck_seed_of=lambda j: seed_sequence(plan.seed, step.id, RECHECK_STREAM, j))
+                                 recheck_seed_of=lambda j: self._seed(seed_tree.RECHECK_STREAM, j))
             self.search_over = False
         # the default hard stop is the sampling's and comes on top of the search (a search cut
         # short trains no hints at all)
@@ -172,7 +148,7 @@ class RolloutLoop:
         if restore is None:
             self.units: list = [  # CrKR++ units, or another learner's (``learner:``)
                 new_unit(u, inputs.get(u.primitive) if u.source else None,
-                         np.random.default_rng(seed_sequence(plan.seed, step.id, UNIT_STREAM, i)))
+                         np.random.default_rng(self._seed(seed_tree.UNIT_STREAM, i)))
                 for i, u in enumerate(step.learn)]
             self.rollouts = self.failed = self.rejected = 0
             self.start_samples = [u.n_samples for u in self.units]
@@ -180,6 +156,9 @@ class RolloutLoop:
             self.next_test = 0 if self.settings.testEvery else None
         else:
             self._restore(*restore)
+
+    def _seed(self, stream: int, index: int) -> np.random.SeedSequence:
+        return seed_tree.seed_sequence(self.plan.seed, self.step.id, stream, index)
 
     def _signature(self, name: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
         sig = self.plan.primitives[name]
@@ -232,7 +211,7 @@ class RolloutLoop:
         offsets = self._mix(states, residuals)
         states, offsets = np.repeat(states, k, axis=0), np.repeat(offsets, k, axis=0)
         residuals = [np.repeat(r, k, axis=0) for r in residuals]
-        seeds = tuple(task_seed(self.plan.seed, self.step.id, TASK_STREAM, i) for i in indices)
+        seeds = tuple(seed_tree.task_seed(self.plan.seed, self.step.id, seed_tree.TASK_STREAM, i) for i in indices)
         return Batch(indices, states, tuple(residuals), offsets, self.frame.jobs(states, offsets), seeds,
                      repeats=k)
 
@@ -245,7 +224,7 @@ class RolloutLoop:
         moves = [self._move(k, s) for k, s in zip(candidates, states)]
         residuals = [np.array([m[u] for m in moves]) for u in range(len(self.units))]
         offsets = self._mix(states, residuals, around_mean=True)
-        seeds = tuple(task_seed(self.plan.seed, self.step.id, TASK_STREAM, i) for i in indices)
+        seeds = tuple(seed_tree.task_seed(self.plan.seed, self.step.id, seed_tree.TASK_STREAM, i) for i in indices)
         return Batch(indices, states, tuple(residuals), offsets, self.frame.jobs(states, offsets), seeds,
                      search=tuple(candidates))
 
@@ -294,7 +273,7 @@ class RolloutLoop:
         self.search_over = True
 
     def _draw_state(self, index: int) -> np.ndarray:
-        rng = np.random.default_rng(seed_sequence(self.plan.seed, self.step.id, ROLLOUT_STREAM, index))
+        rng = np.random.default_rng(self._seed(seed_tree.ROLLOUT_STREAM, index))
         lows = np.array([lo for lo, _ in self.step.ranges])
         highs = np.array([hi for _, hi in self.step.ranges])
         return lows + (highs - lows) * rng.random(len(lows))
@@ -307,7 +286,7 @@ class RolloutLoop:
         n, repeats = len(self.test_states), self.settings.testRepeats
         states = np.tile(self.test_states, (repeats, 1))
         offsets = np.tile(self._mix(self.test_states, None), (repeats, 1))  # the mix once: bit for bit
-        seeds = tuple(task_seed(self.plan.seed, self.step.id, TEST_STREAM, j, *([r] if r else []))
+        seeds = tuple(seed_tree.task_seed(self.plan.seed, self.step.id, seed_tree.TEST_STREAM, j, *([r] if r else []))
                       for r in range(repeats) for j in range(n))
         return Batch(tuple(range(n * repeats)), states, (), offsets, self.frame.jobs(states, offsets), seeds,
                      test=True)

@@ -18,7 +18,7 @@ import yaml
 from f3l_cli.errors import StructureError, TaskError
 from f3l_cli.f3l.grid import MAX_GRID_CELLS, GridAxis
 from f3l_cli.f3l.policy import Policy
-from f3l_cli.f3l.step import EVALUATION_STREAM, task_seed
+from f3l_cli.f3l.seeds import EVALUATION_STREAM, task_seed
 from f3l_cli.reports import held_out
 from f3l_cli.runs.export import open_policy
 from f3l_cli.runs.shipped import resolve_policy

@@ -28,7 +28,7 @@ be the one ``summary`` gives for the same job, whatever the batch.
 Randomness. A task whose ``cost`` (or ``summary``, when it has one) accepts a keyword ``rng``
 is called with ``rng=`` a ``numpy.random.Generator`` of its own for that very rollout, built
 where the rollout runs from ``SeedSequence(root seed, spawn_key=(step key, stream, index...))``
-(:func:`f3l_cli.f3l.step.task_seed`): stream 2 and the rollout index for a learning rollout,
+(:func:`f3l_cli.f3l.seeds.task_seed`): stream 2 and the rollout index for a learning rollout,
 stream 3 and the grid point for a learning-curve test point (the same at every curve point),
 and, under the key of "evaluate", stream 4, a key of the cell's state and the repeat for
 ``f3l evaluate``. So a rollout draws the same numbers whatever the worker count, the

@@ -5,7 +5,7 @@ A task that raises or returns anything but a finite number >= 0 gives a failed o
 exception (a zero cost is a valid evaluation, though no unit can learn from it); when it raised,
 the outcome keeps the traceback, which the recording stores with the rollout.
 
-The seed is the rollout's place in the run's seed tree (``f3l_cli.f3l.step.task_seed``). A task
+The seed is the rollout's place in the run's seed tree (``f3l_cli.f3l.seeds.task_seed``). A task
 whose ``cost`` (or ``summary``) takes a keyword ``rng`` is given
 ``numpy.random.default_rng(SeedSequence(seed[0], spawn_key=seed[1:]))``, built where the rollout
 runs, so its draws belong to the rollout and not to the process, the worker or the order of

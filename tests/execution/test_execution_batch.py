@@ -10,7 +10,7 @@ import numpy as np
 
 from f3l_cli.execution.executor import SerialExecutor
 from f3l_cli.execution.pool import ProcessExecutor, WorkerPool
-from f3l_cli.f3l.step import TASK_STREAM, task_seed
+from f3l_cli.f3l.seeds import TASK_STREAM, task_seed
 from f3l_cli.tasks.darwin_slopes import DarwinSlopes
 from f3l_cli.tasks.registry import TaskRef
 from f3l_cli.tasks.rollout import batch_entry_point, evaluate, evaluate_many

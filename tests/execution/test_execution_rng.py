@@ -7,7 +7,7 @@ import random
 import numpy as np
 import pytest
 
-from f3l_cli.f3l.step import TASK_STREAM, TEST_STREAM, task_seed
+from f3l_cli.f3l.seeds import TASK_STREAM, TEST_STREAM, task_seed
 from f3l_cli.runs.session import start
 from f3l_cli.tasks.rollout import generator
 
