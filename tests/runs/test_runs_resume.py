@@ -135,21 +135,27 @@ def test_a_run_whose_samples_are_walked_twice_resumes_bit_for_bit(tmp_path):
 def test_repeated_kills_at_random_moments(timed_reference, tmp_path):
     """kill -9 the run and then each resume at random moments until one finishes: the moments are
     fractions of the uninterrupted run's wall time, so that they fall inside the run however fast
-    the machine is (at fixed 0.2-1.5 s a fast machine finished before the first kill)."""
+    the machine is (at fixed 0.2-1.5 s a fast machine finished before the first kill); a run that
+    still ended before its second kill (the load fell after the reference was timed: CI beside a
+    learning run) starts over with its moments half as far."""
     reference, seconds = timed_reference
     rng = random.Random(1234)
-    run_dir = tmp_path / "run"
-    rc, _ = _interrupt(run_dir, signal.SIGKILL, "start", rng.uniform(0.05, 0.4) * seconds)
-    kills = int(rc == -9)
-    attempt = 0
-    while rc != 0:  # each try waits a little longer, so a slow (loaded) start still gets somewhere
-        attempt += 1
-        delay = (rng.uniform(0.1, 0.3) + 0.1 * attempt) * seconds
-        rc, err = _interrupt(run_dir, signal.SIGKILL, "start", delay, resume=True)
-        assert rc in (0, -9), err
-        kills += rc == -9
+    for trial in range(3):  # a machine whose load fell after the reference can outrun the kills: again, sooner
+        scale = seconds / 2 ** trial
+        run_dir = tmp_path / f"run{trial}"
+        rc, _ = _interrupt(run_dir, signal.SIGKILL, "start", rng.uniform(0.05, 0.4) * scale)
+        kills = int(rc == -9)
+        attempt = 0
+        while rc != 0:  # each try waits a little longer, so a slow (loaded) start still gets somewhere
+            attempt += 1
+            delay = (rng.uniform(0.1, 0.3) + 0.1 * attempt) * scale
+            rc, err = _interrupt(run_dir, signal.SIGKILL, "start", delay, resume=True)
+            assert rc in (0, -9), err
+            kills += rc == -9
+        assert prints(run_dir)[0] == reference
+        if kills >= 2:
+            break
     assert kills >= 2
-    assert prints(run_dir)[0] == reference
 
 
 @THOROUGH
