@@ -165,7 +165,8 @@ class Search:
     def states(self, told: int, candidates: list[int]) -> np.ndarray:
         """Where the search rollouts from the `told`-th on walk these candidates: at their points,
         but a recheck with ``recheckWithin`` at its point's recheck state (`_recheck_state`; the
-        rechecks come candidate by candidate, ``recheck`` in a row: `_finalists`)."""
+        rechecks come candidate by candidate, ``recheck`` in a row: `_finalists`), and a check
+        between the points at its cell's centre."""
         first, each = self.settings.rollouts, self.settings.recheck
         rows = []
         for t, k in enumerate(candidates, told):
