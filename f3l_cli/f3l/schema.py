@@ -99,6 +99,11 @@ class SearchSettings(_Model):
         free = sum(lo != hi for lo, hi in ranges)
         return (2 + 2 ** free) * self.checkBetween * (self.states - 1) ** free
 
+    def most_walks(self, ranges) -> int:
+        """The most rollouts the search takes over a step's ranges: its first walks, every
+        recheck and every check between its points."""
+        return self.rollouts + self.rechecks(self.points(ranges)) + self.checks(ranges)
+
     def round_of(self, candidate: int) -> int:
         """The round of the first walks a candidate belongs to (0 with one round)."""
         return min(candidate * self.rounds // self.rollouts, self.rounds - 1)

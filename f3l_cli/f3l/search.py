@@ -259,7 +259,7 @@ class Search:
     @property
     def size(self) -> int:
         """The most rollouts the search takes: its first walks, all the rechecks and checks."""
-        return self.settings.rollouts + self.settings.rechecks(len(self.points)) + self.settings.checks(self._ranges)
+        return self.settings.most_walks(self._ranges)
 
     def total(self, told: int) -> int | None:
         """How many rollouts the search takes (None until its first walks are all told, and with

@@ -57,8 +57,7 @@ def rollouts_left(plan, completed: set, loops: dict) -> float:
         rollouts = min(need * ratio * st.sampleRepeats, st.maxRollouts or math.inf)
         free = sum(lo != hi for lo, hi in step.ranges)
         if st.search is not None:
-            s = st.search
-            rollouts += max(s.rollouts + s.rechecks(s.points(step.ranges)) + s.checks(step.ranges) - searched, 0)
+            rollouts += max(st.search.most_walks(step.ranges) - searched, 0)
         if st.testEvery:
             rollouts += (math.ceil(rollouts / st.testEvery) + 1) * st.testStates ** free * st.testRepeats
         left += rollouts
