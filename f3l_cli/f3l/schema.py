@@ -122,13 +122,29 @@ class SearchSettings(_Model):
         return v
 
 
+class ConfirmSettings(_Model):
+    """The step's end against the mix its sampling started from (`f3l.confirm`): samples of noisy
+    walks can move a gait the search found the wrong way, and the step keeps whichever walks better."""
+
+    states: int = Field(9, ge=1, le=400, description="Training states drawn uniformly in the step's ranges "
+                        "(their own generator) where both mixes walk.")
+    repeats: int = Field(3, ge=1, le=20, description="Noisy walks of each mix at each state, the two mixes "
+                         "with the same task generators; the lower mean cost wins (the end on a tie).")
+
+    @property
+    def walks(self) -> int:
+        """The rollouts the confirmation takes: both mixes at every state, ``repeats`` times."""
+        return 2 * self.states * self.repeats
+
+
 class StepSettings(_Model):
     """How a step runs (not how its units learn)."""
 
     samplesToStop: int = Field(1000, ge=1, description="The step ends once every learning unit has "
                                "this many new samples (accepted rollouts).")
     maxRollouts: int | None = Field(None, ge=1, description="Hard stop in rollouts, accepted or not, search "
-                                    "included (default 10 × samplesToStop × sampleRepeats plus the search's rollouts), so a "
+                                    "and confirmation included (default 10 × samplesToStop × sampleRepeats plus the "
+                                    "search's and the confirmation's rollouts), so a "
                                     "step that rejects everything ends.")
     batchSize: int = Field(1, ge=1, description="Rollouts drawn from one policy and evaluated in "
                            "parallel before training in order; 1 is the thesis.")
@@ -157,6 +173,9 @@ class StepSettings(_Model):
                                          "replaced) and recorded as failed (at most a day; default: no limit).")
     search: SearchSettings | None = Field(None, description="A global search at the step's training states "
                                           "whose winners become hints before CrKR++ samples (default: none).")
+    confirm: ConfirmSettings | None = Field(None, description="Once the sampling has ended, the units' "
+                                            "mix and the mix the sampling started from (after the search) walk "
+                                            "at training states; the step keeps the better (default: the end).")
 
     @field_validator("rolloutTimeout")
     @classmethod

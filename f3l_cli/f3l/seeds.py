@@ -10,8 +10,10 @@ import numpy as np
 
 # Streams of the seed tree under each step: states, units, the task's generator per rollout,
 # the task's generator per test-grid point; under the pseudo-step "evaluate", grid cells; the
-# search's candidates; where the search's rechecks walk.
-ROLLOUT_STREAM, UNIT_STREAM, TASK_STREAM, TEST_STREAM, EVALUATION_STREAM, SEARCH_STREAM, RECHECK_STREAM = range(7)
+# search's candidates; where the search's rechecks walk; the confirmation's states and the
+# task's generator per confirmation walk.
+(ROLLOUT_STREAM, UNIT_STREAM, TASK_STREAM, TEST_STREAM, EVALUATION_STREAM, SEARCH_STREAM, RECHECK_STREAM,
+ CONFIRM_STREAM, CONFIRM_TASK_STREAM) = range(9)
 
 
 def step_key(step_id: str) -> int:

@@ -17,14 +17,16 @@ The step ends at a batch boundary once every unit has ``samplesToStop`` new samp
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
 
 import numpy as np
 
 from f3l_cli.crkr import unit_from_state_dict
 from f3l_cli.errors import TaskError
 from f3l_cli.f3l import seeds as seed_tree
+from f3l_cli.f3l.batch import Batch, RolloutRecord, UnitVerdict, verdict
+from f3l_cli.f3l.confirm import END, Confirm
 from f3l_cli.f3l.curve import CurvePoint, curve_points
+from f3l_cli.f3l.frame import TaskFrame
 from f3l_cli.f3l.mix import combine_outputs
 from f3l_cli.f3l.operations import new_unit
 from f3l_cli.f3l.plan import LearnStep, Plan
@@ -35,70 +37,6 @@ from f3l_cli.tasks.rollout import Outcome
 
 CHECKPOINT_FORMAT = "f3l-step-checkpoint"
 CHECKPOINT_VERSION = 1
-@dataclass(frozen=True)
-class UnitVerdict:
-    """What one learning unit made of a rollout: kept as a sample, or refused and why."""
-
-    accepted: bool
-    reason: str | None
-    standardized: float | None  # č, where the standardization pool applied
-
-    def to_json(self) -> dict:
-        return {"accepted": self.accepted, "reason": self.reason, "standardized": self.standardized}
-
-
-@dataclass(frozen=True)
-class RolloutRecord:
-    """A told rollout: its cost, what became of it (accepted, rejected, failed), each unit's verdict."""
-
-    index: int
-    cost: float | None
-    error: str | None
-    status: str
-    units: dict[str, UnitVerdict]
-
-
-@dataclass(frozen=True)
-class Batch:
-    """Rollouts asked for together: their indices, states and what each unit drew."""
-
-    indices: tuple[int, ...]
-    states: np.ndarray  # (b, len(plan.states))
-    residuals: tuple[np.ndarray, ...]  # per learning unit, (b, g_u)
-    offsets: np.ndarray  # (b, len(plan.parameters)): the combined mix
-    jobs: tuple[tuple[tuple, tuple], ...]  # (task-order state, task-order absolute parameters)
-    seeds: tuple[tuple[int, ...], ...]  # per job, the task's generator (seeds.task_seed)
-    test: bool = False
-    search: tuple[int, ...] = ()  # the search's candidate per rollout, for a batch of the search
-    repeats: int = 1  # consecutive rollouts that walk one sample (sampleRepeats)
-
-
-class TaskFrame:
-    """Converts between the structure's names and the task's own state and parameter order."""
-
-    def __init__(self, plan: Plan):
-        self.plan = plan
-        self._state_cols = [plan.states.index(s) if s in plan.states else None for s in plan.task_states]
-        # task states the structure leaves out sit at the middle of their range
-        self._fill = np.array([0.5 * (lo + hi) for lo, hi in plan.task_space])
-        self._param_cols = [plan.task_parameters.index(p) for p in plan.parameters]
-        self.defaults = np.array(plan.task_defaults)
-
-    def jobs(self, states: np.ndarray, offsets: np.ndarray) -> tuple[tuple[tuple, tuple], ...]:
-        out = []
-        for s, o in zip(states, offsets):
-            full_s = self._fill.copy()
-            for j, col in enumerate(self._state_cols):
-                if col is not None:
-                    full_s[j] = s[col]
-            params = self.defaults.copy()
-            params[self._param_cols] += o
-            out.append((tuple(float(v) for v in full_s), tuple(float(v) for v in params)))
-        return tuple(out)
-
-    def absolute(self, offsets: np.ndarray) -> np.ndarray:
-        """Structure-parameter values as the task runs them, (q, len(plan.parameters))."""
-        return self.defaults[self._param_cols] + offsets
 
 
 def test_grid(plan: Plan, step: LearnStep, points: int, *, centres: bool = False) -> np.ndarray:
@@ -110,13 +48,6 @@ def test_grid(plan: Plan, step: LearnStep, points: int, *, centres: bool = False
         return lo + (np.arange(points) + 0.5) * ((hi - lo) / points) if centres else np.linspace(lo, hi, points)
     axes = [axis(lo, hi) for lo, hi in step.ranges]
     return np.array(list(itertools.product(*axes)), dtype=float)
-
-
-def _verdict(outcome: Outcome) -> tuple[str | None, bool]:
-    """A rollout's error message, and whether its cost can be learned from (a cost > 0)."""
-    if outcome.cost == 0.0:
-        return "task returned a cost of 0; CrKR learns only from costs > 0", False
-    return outcome.error, outcome.cost is not None
 
 
 class RolloutLoop:
@@ -141,10 +72,15 @@ class RolloutLoop:
                                  ranges=np.array(step.ranges, dtype=float),
                                  recheck_seed_of=lambda j: self._seed(seed_tree.RECHECK_STREAM, j))
             self.search_over = False
+        confirm = self.settings.confirm
+        self.confirm = None if confirm is None else Confirm(
+            confirm, np.array(step.ranges, dtype=float), self._seed(seed_tree.CONFIRM_STREAM, 0))
+        self.start_units: list | None = None  # the units as the sampling began, for the confirmation
         # the default hard stop is the sampling's and comes on top of the search (a search cut
-        # short trains no hints at all)
+        # short trains no hints at all) and the confirmation
         self.max_rollouts = self.settings.maxRollouts or (
-            10 * self.settings.samplesToStop * self.settings.sampleRepeats + (self.search.size if self.search else 0))
+            10 * self.settings.samplesToStop * self.settings.sampleRepeats + (self.search.size if self.search else 0)
+            + (confirm.walks if confirm else 0))
         if restore is None:
             self.units: list = [  # CrKR++ units, or another learner's (``learner:``)
                 new_unit(u, inputs.get(u.primitive) if u.source else None,
@@ -154,6 +90,8 @@ class RolloutLoop:
             self.start_samples = [u.n_samples for u in self.units]
             self.curve: list[CurvePoint] = []
             self.next_test = 0 if self.settings.testEvery else None
+            if self.search is None:
+                self._keep_start()
         else:
             self._restore(*restore)
 
@@ -170,10 +108,17 @@ class RolloutLoop:
         return min(u.n_samples - s0 for u, s0 in zip(self.units, self.start_samples))
 
     @property
+    def sampled(self) -> bool:
+        """The sampling is over: every unit has its new samples, or only the confirmation's
+        rollouts are left of the hard stop."""
+        left = self.max_rollouts - self.rollouts - (self.settings.confirm.walks if self.confirm else 0)
+        return self.search_over and (left <= 0 or self.new_samples >= self.settings.samplesToStop)
+
+    @property
     def done(self) -> bool:
         if self.rollouts >= self.max_rollouts:
             return True
-        return self.search_over and self.new_samples >= self.settings.samplesToStop
+        return self.confirm.over if self.confirm is not None else self.sampled
 
     @property
     def test_due(self) -> bool:
@@ -181,11 +126,13 @@ class RolloutLoop:
                                                (self.done and (not self.curve or self.curve[-1].rollouts != self.rollouts)))
 
     # -- ask ---------------------------------------------------------------------------------
-    def _mix(self, states: np.ndarray, residuals: list[np.ndarray] | None, around_mean: bool = False) -> np.ndarray:
+    def _mix(self, states: np.ndarray, residuals: list[np.ndarray] | None, around_mean: bool = False,
+             units: list | None = None) -> np.ndarray:
         """The combined offsets: each learned unit's deterministic mean (``residuals`` None), its
-        finished rounds plus the drawn residuals, or (``around_mean``) its mean plus moves."""
+        finished rounds plus the drawn residuals, or (``around_mean``) its mean plus moves; of
+        ``units`` in place of the step's own where given."""
         outputs, mappings = [], []
-        for u, learned, cols in zip(self.units, self.step.learn, self._state_cols):
+        for u, learned, cols in zip(units or self.units, self.step.learn, self._state_cols):
             s = states[:, cols]
             out = u.mean(s) if residuals is None or around_mean else u.accumulated_mean(s)
             outputs.append(out)
@@ -201,6 +148,8 @@ class RolloutLoop:
         """The next batch of rollouts (call only when not done)."""
         if not self.search_over:
             return self._ask_search()
+        if self.confirm is not None and self.sampled:
+            return self._ask_confirm()
         k = self.settings.sampleRepeats
         b = min(self.settings.batchSize, -(-(self.max_rollouts - self.rollouts) // k))
         indices = tuple(range(self.rollouts, self.rollouts + b * k))
@@ -227,6 +176,26 @@ class RolloutLoop:
         seeds = tuple(seed_tree.task_seed(self.plan.seed, self.step.id, seed_tree.TASK_STREAM, i) for i in indices)
         return Batch(indices, states, tuple(residuals), offsets, self.frame.jobs(states, offsets), seeds,
                      search=tuple(candidates))
+
+    def _ask_confirm(self) -> Batch:
+        """The confirmation's next walks (`f3l.confirm`): the end mix's, then the start's; each
+        unit's residual is its move from the end's mean (zero for the end's own walks)."""
+        c = self.confirm
+        told = len(c.costs)
+        walks = range(told, min(told + self.settings.batchSize, c.settings.walks,
+                                told + self.max_rollouts - self.rollouts))
+        mixes, js, rs = zip(*(c.walk(k) for k in walks))
+        states = c.states[list(js)]
+        ends, starts = self._mix(states, None), self._mix(states, None, units=self.start_units)
+        is_end = np.array(mixes) == END
+        residuals = tuple(np.where(is_end[:, None], 0.0, s.mean(states[:, cols]) - u.mean(states[:, cols]))
+                          for u, s, cols in zip(self.units, self.start_units, self._state_cols))
+        offsets = np.where(is_end[:, None], ends, starts)
+        seeds = tuple(seed_tree.task_seed(self.plan.seed, self.step.id, seed_tree.CONFIRM_TASK_STREAM, j, r)
+                      for j, r in zip(js, rs))
+        indices = tuple(range(self.rollouts, self.rollouts + len(walks)))
+        return Batch(indices, states, residuals, offsets, self.frame.jobs(states, offsets), seeds,
+                     confirm=tuple(walks))
 
     def _move(self, candidate: int, state: np.ndarray) -> list[np.ndarray]:
         """Each learned unit's move from its mean for a search candidate: the candidate's own, or
@@ -271,6 +240,12 @@ class RolloutLoop:
         self._hinted = None
         self.start_samples = [u.n_samples for u in self.units]  # samplesToStop counts the sampled rollouts
         self.search_over = True
+        self._keep_start()
+
+    def _keep_start(self) -> None:
+        """With a confirmation, a copy of the units as the sampling begins."""
+        if self.confirm is not None:
+            self.start_units = [unit_from_state_dict(*u.state_dict()) for u in self.units]
 
     def _draw_state(self, index: int) -> np.ndarray:
         rng = np.random.default_rng(self._seed(seed_tree.ROLLOUT_STREAM, index))
@@ -298,10 +273,12 @@ class RolloutLoop:
         self._outstanding_rng = None
         if batch.search:
             return self._tell_search(batch, outcomes)
+        if batch.confirm:
+            return self._tell_confirm(batch, outcomes)
         records, k = [], batch.repeats
         for first in range(0, len(outcomes), k):
             walks = outcomes[first:first + k]
-            verdicts_of = [_verdict(o) for o in walks]
+            verdicts_of = [verdict(o) for o in walks]
             failed = sum(not usable for _, usable in verdicts_of)
             verdicts = {}
             if failed:
@@ -328,7 +305,7 @@ class RolloutLoop:
     def _tell_search(self, batch: Batch, outcomes: list[Outcome]) -> list[RolloutRecord]:
         records = []
         for index, candidate, outcome in zip(batch.indices, batch.search, outcomes):
-            error, ok = _verdict(outcome)
+            error, ok = verdict(outcome)
             self.failed += not ok
             self.search.tell(candidate, outcome.cost if ok else None)
             records.append(RolloutRecord(index, outcome.cost, error, "searched" if ok else "failed", {}))
@@ -337,6 +314,19 @@ class RolloutLoop:
         total = self.search.total(self.searched)
         if total is not None and self.searched >= total:
             self._end_search()
+        return records
+
+    def _tell_confirm(self, batch: Batch, outcomes: list[Outcome]) -> list[RolloutRecord]:
+        """Keep the confirmation's costs; once all are in, the step keeps the better mix."""
+        records = []
+        for index, outcome in zip(batch.indices, outcomes):
+            error, ok = verdict(outcome)
+            self.failed += not ok
+            self.confirm.costs.append(outcome.cost if ok else None)
+            records.append(RolloutRecord(index, outcome.cost, error, "confirmed" if ok else "failed", {}))
+            self.rollouts += 1
+        if self.confirm.over and self.confirm.keeps_start():
+            self.units = self.start_units
         return records
 
     def check_failures(self, records: list[RolloutRecord]) -> None:
@@ -380,15 +370,21 @@ class RolloutLoop:
         if self.search is not None:
             meta["search"] = {"costs": self.search.costs, "told": self.searched, "over": self.search_over,
                               "between": self.search.between}
+        if self.confirm is not None:
+            starts = []
+            for i, u in enumerate(self.start_units or []):
+                a, m = u.state_dict()
+                arrays.update({f"start{i}/{k}": v for k, v in a.items()})
+                starts.append(m)
+            meta["confirm"] = {"costs": self.confirm.costs, "start": starts if self.start_units else None}
         return arrays, meta
 
     def _restore(self, arrays: dict, meta: dict) -> None:
         check_header(meta, CHECKPOINT_FORMAT, CHECKPOINT_VERSION, f"checkpoint of step {self.step.id}")
-        self.units = []
-        for i, m in enumerate(meta["units"]):
-            prefix = f"unit{i}/"
-            self.units.append(unit_from_state_dict(
-                {k[len(prefix):]: v for k, v in arrays.items() if k.startswith(prefix)}, m))
+        def units(prefix: str, metas: list) -> list:
+            return [unit_from_state_dict({k[len(f"{prefix}{i}/"):]: v for k, v in arrays.items()
+                                          if k.startswith(f"{prefix}{i}/")}, m) for i, m in enumerate(metas)]
+        self.units = units("unit", meta["units"])
         self.rollouts, self.failed, self.rejected = meta["rollouts"], meta["failed"], meta["rejected"]
         self.start_samples, self.next_test = meta["start_samples"], meta["next_test"]
         self.curve = curve_points(meta["curve"])
@@ -398,3 +394,7 @@ class RolloutLoop:
             if "between" in saved:  # a checkpoint from before checkBetween has none
                 self.search.between = [[float(c) for c in costs] for costs in saved["between"]]
             self.searched, self.search_over = int(saved["told"]), bool(saved["over"])
+        if self.confirm is not None:
+            saved = meta["confirm"]
+            self.confirm.costs = [None if c is None else float(c) for c in saved["costs"]]
+            self.start_units = units("start", saved["start"]) if saved["start"] else None

@@ -34,7 +34,7 @@ import numpy as np
 
 from f3l_cli.errors import Interrupted
 from f3l_cli.execution.executor import make_executor
-from f3l_cli.f3l.step import TaskFrame
+from f3l_cli.f3l.frame import TaskFrame
 from f3l_cli.reports.aggregate import Pair, aggregate
 from f3l_cli.reports.evaluation import Evaluation, cell_seed, default_folder, prepare
 from f3l_cli.reports.report_files import check_folder, write

@@ -12,6 +12,7 @@ import zipfile
 from pathlib import Path
 
 from f3l_cli.errors import F3lError, RecordingError, RunDirError, StoredFileError
+from f3l_cli.f3l.confirm import verdict
 from f3l_cli.f3l.plan import LearnStep
 from f3l_cli.f3l.policy import FORMAT as POLICY_FORMAT
 from f3l_cli.recording.mcap_io import scan_report
@@ -50,6 +51,8 @@ def describe(path: str | Path) -> dict:
             if search is not None and not search["over"]:  # how far the search is
                 entry["checkpoint"].update(searched=search["told"],
                                            search_round=step.settings.search.round_of(search["told"]))
+            if meta.get("confirm") is not None:
+                entry["confirm"] = _confirm(step.settings.confirm, meta["confirm"]["costs"])
         if step.id in completed:
             _completed(rd, step.id, entry)
         elif rd.result_dir(step.id).exists():
@@ -82,6 +85,22 @@ def _search(step) -> dict | None:
             "checks": search.checks(step.ranges)}
 
 
+def _confirm(settings, costs: list) -> dict:
+    """How far a step's confirmation is, and once it is over, each mix's mean and the one kept."""
+    out = {"walked": len(costs), "walks": settings.walks}
+    if len(costs) >= settings.walks:
+        end, start, keeps_start = verdict(settings, costs)
+        out.update(end=end, start=start, kept="start" if keeps_start else "end")
+    return out
+
+
+def _confirm_line(confirm: dict) -> str:
+    if "kept" not in confirm:
+        return f", confirming: {confirm['walked']} of {confirm['walks']} walks"
+    kept = "the sampling's start" if confirm["kept"] == "start" else "the sampling's end"
+    return f", confirmed: kept {kept} (mean cost {confirm['end']:.4g} at the end, {confirm['start']:.4g} at the start)"
+
+
 def _search_line(search: dict) -> str:
     rounds = f" in {search['rounds']} rounds" if search["rounds"] > 1 else ""
     checks = f" and at most {search['checks']} checks between its points" if search["checks"] else ""
@@ -107,7 +126,8 @@ def _plan(rd: RunDir, plan, info: RunInfo) -> dict:
     for step in plan.learn_steps:
         mix[step.id] = {"learn": {u.primitive: u.source or "zero" for u in step.learn}, "fixed": dict(step.fixed),
                         "hints": sum(0 if u.hints is None else len(u.hints[2]) for u in step.learn),
-                        "search": _search(step)}
+                        "search": _search(step),
+                        "confirm": step.settings.confirm.walks if step.settings.confirm else None}
     return {"read_from": PLAN_FILE if stored else "structure.yaml, recompiled (a run from before plan.json)",
             "structure_copy": rd.structure_copy(info), "task": plan.performer, "task_options": plan.task_options,
             "states": list(plan.states), "parameters": len(plan.parameters), "learn_steps": mix,
@@ -191,13 +211,16 @@ def render(info: dict) -> str:
             detail = f" checkpoint at rollout {s['checkpoint']['rollouts']}"
             if "searched" in s["checkpoint"]:
                 detail += _search_progress(s["checkpoint"], plan["learn_steps"][sid]["search"])
+        if "confirm" in s:
+            detail += _confirm_line(s["confirm"])
         lines.append(f"  step {sid:<6} {s['kind']:<6} {s['status']:<11}{detail}")
         unit = plan["learn_steps"].get(sid)
         if unit:
             fixed = ", ".join(f"{p}@{v}" for p, v in unit["fixed"].items())
             lines.append("    learns " + ", ".join(f"{p} (from {v})" for p, v in unit["learn"].items())
                          + (f"; fixed {fixed}" if fixed else "") + (f"; {unit['hints']} hints" if unit["hints"] else "")
-                         + (_search_line(unit["search"]) if unit["search"] else ""))
+                         + (_search_line(unit["search"]) if unit["search"] else "")
+                         + (f"; a confirmation of {unit['confirm']} walks last" if unit.get("confirm") else ""))
         if s.get("problem"):
             lines.append(f"    {s['problem']}")
     for name, p in info["primitives"].items():

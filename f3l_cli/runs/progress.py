@@ -40,9 +40,10 @@ def rollouts_left(plan, completed: set, loops: dict) -> float:
     """Rollouts the run still needs, tests and searches included: per learning step, the samples
     it lacks times the samples it has drawn per accepted one so far (the run's ratio for a step
     that has not started, or has fewer than 10 samples; 1 before any) times its walks per sample,
-    plus what is left of its search (rechecks counted in full)."""
-    def drawn(step_id, r):  # the samples a step has drawn after its search
-        return (r.rollouts - r.searched) / plan.step(step_id).settings.sampleRepeats
+    plus what is left of its search (rechecks counted in full) and of its confirmation."""
+    def drawn(step_id, r):  # the samples a step has drawn after its search, before its confirmation
+        confirmed = len(r.confirm.costs) if r.confirm is not None else 0
+        return (r.rollouts - r.searched - confirmed) / plan.step(step_id).settings.sampleRepeats
     accepted = sum(r.new_samples for r in loops.values())
     overall = sum(drawn(sid, r) for sid, r in loops.items()) / accepted if accepted >= 10 else 1.0
     left = 0.0
@@ -58,6 +59,8 @@ def rollouts_left(plan, completed: set, loops: dict) -> float:
         free = sum(lo != hi for lo, hi in step.ranges)
         if st.search is not None:
             rollouts += max(st.search.most_walks(step.ranges) - searched, 0)
+        if st.confirm is not None:
+            rollouts += st.confirm.walks - (len(loop.confirm.costs) if loop is not None else 0)
         if st.testEvery:
             rollouts += (math.ceil(rollouts / st.testEvery) + 1) * st.testStates ** free * st.testRepeats
         left += rollouts

@@ -27,7 +27,7 @@ SCHEMAS = {
             "parameters": {"type": "object", "additionalProperties": {"type": "number"},
                            "description": "absolute, as the task ran them"},
             "residuals": {"type": "object", "additionalProperties": {"type": "array", "items": {"type": "number"}}},
-            "cost": _NUM, "status": {"enum": ["accepted", "rejected", "failed", "searched"]},
+            "cost": _NUM, "status": {"enum": ["accepted", "rejected", "failed", "searched", "confirmed"]},
             "units": {"type": "object"}, "error": {"type": ["string", "null"]}, "wall_s": {"type": "number"},
             "info": {"type": "object", "description": "the task's summary beyond the cost (e.g. fell)"},
             "traceback": {"type": "string", "description": "where the task raised, for a failed rollout"}}}),

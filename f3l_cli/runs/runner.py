@@ -20,9 +20,11 @@ from dataclasses import dataclass, field
 
 from f3l_cli.errors import Interrupted
 from f3l_cli.execution.executor import finished
+from f3l_cli.f3l.batch import Batch, RolloutRecord
+from f3l_cli.f3l.frame import TaskFrame
 from f3l_cli.f3l.operations import branch, merge
 from f3l_cli.f3l.plan import BranchStep, LearnStep, Manipulation, Plan
-from f3l_cli.f3l.step import Batch, RolloutLoop, RolloutRecord, TaskFrame
+from f3l_cli.f3l.step import RolloutLoop
 from f3l_cli.runs.progress import rollouts_left
 from f3l_cli.runs.records import StepResult
 from f3l_cli.runs.run_log import ROLLOUT, TEST, RunRecorder

@@ -4,11 +4,12 @@ import numpy as np
 
 from f3l_cli.crkr import CrKRPlusPlus, UnitSettings
 from f3l_cli.f3l.compiler import compile_source
+from f3l_cli.f3l.frame import TaskFrame
 from f3l_cli.f3l.mix import combine_outputs, oplus
 from f3l_cli.f3l.operations import branch, merge, new_unit
 from f3l_cli.f3l.plan import Learned
 from f3l_cli.f3l.primitive import Primitive
-from f3l_cli.f3l.step import RolloutLoop, TaskFrame
+from f3l_cli.f3l.step import RolloutLoop
 from f3l_cli.f3l.yaml_source import load_text
 from f3l_cli.tasks.rollout import evaluate
 from f3l_cli.tasks.synthetic_robot import SyntheticRobot

@@ -7,8 +7,9 @@ import pytest
 
 from f3l_cli.crkr import CrKRPlusPlus
 from f3l_cli.f3l.compiler import compile_source
+from f3l_cli.f3l.frame import TaskFrame
 from f3l_cli.f3l.seeds import ROLLOUT_STREAM, TASK_STREAM, UNIT_STREAM, seed_sequence, task_seed
-from f3l_cli.f3l.step import RolloutLoop, TaskFrame
+from f3l_cli.f3l.step import RolloutLoop
 from f3l_cli.f3l.yaml_source import load_text
 from f3l_cli.tasks.rollout import Outcome
 from f3l_cli.tasks.synthetic_robot import SyntheticRobot
