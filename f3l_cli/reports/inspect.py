@@ -51,7 +51,7 @@ def describe(path: str | Path) -> dict:
             if search is not None and not search["over"]:  # how far the search is
                 entry["checkpoint"].update(searched=search["told"],
                                            search_round=step.settings.search.round_of(search["told"]))
-            if meta.get("confirm") is not None:
+            if (meta.get("confirm") or {}).get("costs"):  # begun
                 entry["confirm"] = _confirm(step.settings.confirm, meta["confirm"]["costs"])
         if step.id in completed:
             _completed(rd, step.id, entry)

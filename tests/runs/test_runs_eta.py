@@ -23,7 +23,7 @@ steps:
 
 def test_rollouts_left_uses_each_steps_own_acceptance_and_counts_test_points():
     plan = compile_source(load_text(STRUCTURE, "s.yaml"))
-    run1 = SimpleNamespace(rollouts=60, new_samples=40, searched=0)  # 1.5 rollouts per accepted sample
+    run1 = SimpleNamespace(rollouts=60, new_samples=40, searched=0, confirm=None)  # 1.5 rollouts per accepted sample
     left = rollouts_left(plan, set(), {"1": run1})
     step1 = 60 * 1.5 + (2 + 1) * 3  # 90 rollouts, tests every 50 (2) and the last, 3 states (s_frontal)
     step2 = 200 * 1.5  # not started: the run's ratio; no tests
@@ -36,10 +36,20 @@ def test_rollouts_left_counts_each_samples_walks():
     """sampleRepeats 3 in step 2: its samples cost 3 rollouts each, and step 1's ratio of samples
     drawn per accepted one carries over to it in samples, not in rollouts."""
     plan = compile_source(load_text(STRUCTURE.replace("testEvery: 0}", "testEvery: 0, sampleRepeats: 3}"), "s.yaml"))
-    run1 = SimpleNamespace(rollouts=60, new_samples=40, searched=0)
-    assert rollouts_left(plan, {"1"}, {"2": SimpleNamespace(rollouts=90, new_samples=20, searched=0)}) == \
+    run1 = SimpleNamespace(rollouts=60, new_samples=40, searched=0, confirm=None)
+    assert rollouts_left(plan, {"1"}, {"2": SimpleNamespace(rollouts=90, new_samples=20, searched=0, confirm=None)}) == \
         pytest.approx((200 - 20) * 1.5 * 3)  # 30 samples drawn for 20 accepted
     assert rollouts_left(plan, set(), {"1": run1}) == pytest.approx(60 * 1.5 + 3 * 3 + 200 * 1.5 * 3)
+
+
+def test_rollouts_left_counts_what_is_left_of_a_confirmation():
+    """confirm {states: 4, repeats: 2} in step 2: 16 walks, of which those told are not left, and
+    which the ratio of samples drawn per accepted one leaves out."""
+    plan = compile_source(load_text(STRUCTURE.replace("testEvery: 0}", "testEvery: 0, confirm: {states: 4, repeats: 2}}"),
+                                    "s.yaml"))
+    sampled = SimpleNamespace(rollouts=30 + 5, new_samples=20, searched=0, confirm=SimpleNamespace(costs=[0.1] * 5))
+    assert rollouts_left(plan, {"1"}, {"2": sampled}) == pytest.approx((200 - 20) * 1.5 + 16 - 5)
+    assert rollouts_left(plan, {"1"}, {}) == pytest.approx(200 + 16)
 
 
 def test_the_runs_line_says_the_rate_and_the_time_left():
