@@ -175,7 +175,8 @@ class StepSettings(_Model):
                                           "whose winners become hints before CrKR++ samples (default: none).")
     confirm: ConfirmSettings | None = Field(None, description="Once the sampling has ended, the units' "
                                             "mix and the mix the sampling started from (after the search) walk "
-                                            "at training states; the step keeps the better (default: the end).")
+                                            "at training states; the step keeps the better (default: none, "
+                                            "the sampling's end stands).")
 
     @field_validator("rolloutTimeout")
     @classmethod
