@@ -5,8 +5,8 @@
 #
 #   f3l run learning_structures/darwin_slopes_mujoco.yaml --workers 2
 #
-# (The shipped policy's run took run 11's rollouts, `--reuse runs/mujoco_learn11`: this structure
-# is benchmarks/darwin_pilots/mujoco_sample_repeats.yaml but for its tests, so it learns the same.)
+# (The shipped policy's run took the rollouts of a pilot of its steps 1 and 2, `--reuse`: see the
+# README; without it, every rollout is walked.)
 #
 #   gamma_walkSlope = (gamma_frontal + (omniA || omniB)) || (gamma_lateral + (omniC || omniD))
 #
@@ -25,6 +25,19 @@
 #   little up or down it loses, section 20), and the best becomes a hint (the thesis' learning
 #   with hints, automated), a move only if it costs 20 % less than the current mix (`margin`:
 #   gains within the walks' noise keep the current gait, section 17);
+# - the line steps 1-4 then walk the mix their hints make between their points (`checkBetween`:
+#   at each midpoint beside a winning move, 3 noisy walks each of that mix, the current mix and
+#   the two neighbours' winning moves; the best becomes a hint there too): step 1's uphill
+#   winners 0.045 apart were unlike gaits (the hip +21 deg at -0.135, -9 deg at -0.18), and their
+#   blend, which the policy walked between them, fell 2 of 3 times at -0.1575, where the -0.18
+#   winner walks 3 of 3 (section 23); the omni steps do not check: their cells' centres are
+#   their learning curves' test points, which judge the curve and pick nothing;
+# - every step ends with a confirmation (`confirm`): the mix its sampling ended with and the mix
+#   the sampling started from (after the search, or the step's start) walk 3 noisy times each at
+#   9 training states drawn in the step's ranges (16 in the omni steps), with the same generators,
+#   and the step keeps the better: in run 13 the sampling after the search raised the test cost of
+#   steps 1, 3 and 5.1 (a gait the search found, drifted by samples whose mean of three noisy
+#   walks was lucky) and 5.2 (section 24);
 # - step 1 learns the frontal amplitudes with the offsets and draws its 1,800 moves in 4 rounds,
 #   each around each point's best walk so far at half the spread, wide again where a round did
 #   not lower it by 20 % (`restart`), three quarters of a round where the best walk costs most
@@ -93,6 +106,7 @@ defaults:
   testRepeats: 3  # each learning-curve point: 3 noisy walks per test point (one flips on a late fall)
   testPlacement: centres  # the centres of testStates equal parts of each range, not its ends
   sampleRepeats: 3  # each CrKR++ sample: the mean of 3 noisy walks
+  confirm: {states: 9, repeats: 3}  # the step keeps its sampling's end or start, whichever walks better
 primitives:
   frontalA: {states: [s_frontal], parameters: [O_hPitch, O_kPitch, O_aPitch]}
   frontalB: {states: [s_frontal], parameters: [A_flexHip, A_flexKnee]}
@@ -116,7 +130,7 @@ steps:
       samplesToStop: 100
       search: {rollouts: 1800, rounds: 4, narrowing: 0.5, restart: 0.2, focus: 0.75, states: 9,
                spread: {O_hPitch: 40.0, O_kPitch: 25.0, O_aPitch: 20.0, A_flexHip: 12.0, A_flexKnee: 20.0},
-               finalists: 3, recheck: 2, recheckWithin: 0.0225, margin: 0.2, hintCost: 0.0002}
+               finalists: 3, recheck: 2, recheckWithin: 0.0225, margin: 0.2, hintCost: 0.0002, checkBetween: 3}
   "2":
     after: ["1"]
     learn: [frontalB]
@@ -126,7 +140,7 @@ steps:
       varianceMultiplier: 4
       samplesToStop: 100
       search: {rollouts: 270, states: 9, spread: 12.0, finalists: 3, recheck: 2, recheckWithin: 0.0225, margin: 0.2,
-               hintCost: 0.002}
+               hintCost: 0.002, checkBetween: 3}
   "3":
     learn: [lateralA]
     ranges: {s_frontal: 0, s_lateral: [-0.18, 0.18]}
@@ -134,7 +148,7 @@ steps:
       varianceMultiplier: 4
       samplesToStop: 100
       search: {rollouts: 360, states: 9, spread: 10.0, finalists: 3, recheck: 2, recheckWithin: 0.0225, margin: 0.1,
-               hintCost: 0.002}
+               hintCost: 0.002, checkBetween: 3}
   "4":
     after: ["3"]
     learn: [lateralB]
@@ -144,7 +158,7 @@ steps:
       varianceMultiplier: 4
       samplesToStop: 100
       search: {rollouts: 270, states: 9, spread: 8.0, finalists: 3, recheck: 2, recheckWithin: 0.0225, margin: 0.2,
-               hintCost: 0.002}
+               hintCost: 0.002, checkBetween: 3}
   "5.1":
     # 5 x 5 search points over the box, 12 moves of the five frontal parameters around the mix
     # per point, in 2 rounds: the second narrower where the first found a better walk, wide again
@@ -159,6 +173,7 @@ steps:
       kernelStdDev: 0.06
       samplesToStop: 150
       testStates: 4
+      confirm: {states: 16, repeats: 3}
       search: {rollouts: 325, rounds: 2, restart: 0.2, focus: 0.75, states: 5, spread: 8.0, finalists: 3,
                recheck: 2, recheckWithin: 0.045, margin: 0.2, hintCost: 0.0002}
   "5.2":
@@ -166,7 +181,8 @@ steps:
     learn: [omniA, omniB]
     fixed: [frontalA, frontalB, lateralA, lateralB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
-    settings: {varianceMultiplier: 3, kernelStdDev: 0.06, samplesToStop: 100, testStates: 4}
+    settings: {varianceMultiplier: 3, kernelStdDev: 0.06, samplesToStop: 100, testStates: 4,
+               confirm: {states: 16, repeats: 3}}
   "6.1":
     after: ["5.2"]
     learn: [omniC, omniD]
@@ -177,6 +193,7 @@ steps:
       kernelStdDev: 0.06
       samplesToStop: 150
       testStates: 4
+      confirm: {states: 16, repeats: 3}
       search: {rollouts: 325, states: 5, spread: 6.0, finalists: 3, recheck: 2, recheckWithin: 0.045, margin: 0.2,
                hintCost: 0.002}
   "6.2":
@@ -184,4 +201,5 @@ steps:
     learn: [omniC, omniD]
     fixed: [frontalA, frontalB, lateralA, lateralB, omniA, omniB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
-    settings: {varianceMultiplier: 2, kernelStdDev: 0.06, samplesToStop: 100, testStates: 4}
+    settings: {varianceMultiplier: 2, kernelStdDev: 0.06, samplesToStop: 100, testStates: 4,
+               confirm: {states: 16, repeats: 3}}
