@@ -302,15 +302,20 @@ class RolloutLoop:
                 self.rollouts += 1
         return records
 
+    def _walks(self, batch: Batch, outcomes: list[Outcome], status: str) -> tuple[list[RolloutRecord], list]:
+        """Records and costs (None where one failed) of walks that train no unit: a search's, a confirmation's."""
+        verdicts = [verdict(o) for o in outcomes]
+        self.failed += sum(not ok for _, ok in verdicts)
+        self.rollouts += len(outcomes)
+        return ([RolloutRecord(i, o.cost, e, status if ok else "failed", {})
+                 for i, o, (e, ok) in zip(batch.indices, outcomes, verdicts)],
+                [o.cost if ok else None for o, (_, ok) in zip(outcomes, verdicts)])
+
     def _tell_search(self, batch: Batch, outcomes: list[Outcome]) -> list[RolloutRecord]:
-        records = []
-        for index, candidate, outcome in zip(batch.indices, batch.search, outcomes):
-            error, ok = verdict(outcome)
-            self.failed += not ok
-            self.search.tell(candidate, outcome.cost if ok else None)
-            records.append(RolloutRecord(index, outcome.cost, error, "searched" if ok else "failed", {}))
-            self.rollouts += 1
-            self.searched += 1
+        records, costs = self._walks(batch, outcomes, "searched")
+        for candidate, cost in zip(batch.search, costs):
+            self.search.tell(candidate, cost)
+        self.searched += len(costs)
         total = self.search.total(self.searched)
         if total is not None and self.searched >= total:
             self._end_search()
@@ -318,13 +323,8 @@ class RolloutLoop:
 
     def _tell_confirm(self, batch: Batch, outcomes: list[Outcome]) -> list[RolloutRecord]:
         """Keep the confirmation's costs; once all are in, the step keeps the better mix."""
-        records = []
-        for index, outcome in zip(batch.indices, outcomes):
-            error, ok = verdict(outcome)
-            self.failed += not ok
-            self.confirm.costs.append(outcome.cost if ok else None)
-            records.append(RolloutRecord(index, outcome.cost, error, "confirmed" if ok else "failed", {}))
-            self.rollouts += 1
+        records, costs = self._walks(batch, outcomes, "confirmed")
+        self.confirm.costs += costs
         if self.confirm.over and self.confirm.keeps_start():
             self.units = self.start_units
         return records
