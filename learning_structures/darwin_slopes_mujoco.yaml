@@ -1,12 +1,14 @@
 # The thesis' learning structure for DARwIn-OP walking on slopes (section 5.3.5, Figs. 5.9-5.12),
 # learned by itself on MuJoCo: no hints from outside, every search inside the run, every rollout
 # under servo and IMU noise, on the thesis' own 67 + 33 s episode. Its run, its wall time and its
-# held-out numbers: README ("The robot learns to walk on slopes") and notebook section 22.
+# held-out numbers: README ("The robot learns to walk on slopes") and notebook section 25.
 #
-#   f3l run learning_structures/darwin_slopes_mujoco.yaml --workers 2
+#   f3l run benchmarks/darwin_pilots/mujoco_omni_between.yaml --workers 2
 #
-# (The shipped policy's run took the rollouts of a pilot of its steps 1 and 2, `--reuse`: see the
-# README; without it, every rollout is walked.)
+# A pilot: learning_structures/darwin_slopes_mujoco.yaml (run 14's) with the omni searches of
+# steps 5.1 and 6.1 checked between their points too (`checkBetween: 3`), and the omni steps'
+# learning curves moved off those cells' centres (5 test points per range at the centres, 0,
+# +-0.072 and +-0.144, 2 walks each: 50 walks per curve point, as the 48 before).
 #
 #   gamma_walkSlope = (gamma_frontal + (omniA || omniB)) || (gamma_lateral + (omniC || omniD))
 #
@@ -30,8 +32,9 @@
 #   the two neighbours' winning moves; the best becomes a hint there too): step 1's uphill
 #   winners 0.045 apart were unlike gaits (the hip +21 deg at -0.135, -9 deg at -0.18), and their
 #   blend, which the policy walked between them, fell 2 of 3 times at -0.1575, where the -0.18
-#   winner walks 3 of 3 (section 23); the omni steps do not check: their cells' centres are
-#   their learning curves' test points, which judge the curve and pick nothing;
+#   winner walks 3 of 3 (section 23); the omni searches of 5.1 and 6.1 check alike, at the
+#   centres of the 16 cells their 5 x 5 points span, so their curves' test points lie elsewhere
+#   (a check chooses where it walks, and a curve's points judge and pick nothing);
 # - every step ends with a confirmation (`confirm`): the mix its sampling ended with and the mix
 #   the sampling started from (after the search, or the step's start) walk 3 noisy times each at
 #   9 training states drawn in the step's ranges (16 in the omni steps), with the same generators,
@@ -172,16 +175,17 @@ steps:
       varianceMultiplier: 4
       kernelStdDev: 0.06
       samplesToStop: 150
-      testStates: 4
+      testStates: 5
+      testRepeats: 2
       confirm: {states: 16, repeats: 3}
       search: {rollouts: 325, rounds: 2, restart: 0.2, focus: 0.75, states: 5, spread: 8.0, finalists: 3,
-               recheck: 2, recheckWithin: 0.045, margin: 0.2, hintCost: 0.0002}
+               recheck: 2, recheckWithin: 0.045, margin: 0.2, hintCost: 0.0002, checkBetween: 3}
   "5.2":
     after: ["5.1"]
     learn: [omniA, omniB]
     fixed: [frontalA, frontalB, lateralA, lateralB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
-    settings: {varianceMultiplier: 3, kernelStdDev: 0.06, samplesToStop: 100, testStates: 4,
+    settings: {varianceMultiplier: 3, kernelStdDev: 0.06, samplesToStop: 100, testStates: 5, testRepeats: 2,
                confirm: {states: 16, repeats: 3}}
   "6.1":
     after: ["5.2"]
@@ -192,14 +196,15 @@ steps:
       varianceMultiplier: 3
       kernelStdDev: 0.06
       samplesToStop: 150
-      testStates: 4
+      testStates: 5
+      testRepeats: 2
       confirm: {states: 16, repeats: 3}
       search: {rollouts: 325, states: 5, spread: 6.0, finalists: 3, recheck: 2, recheckWithin: 0.045, margin: 0.2,
-               hintCost: 0.002}
+               hintCost: 0.002, checkBetween: 3}
   "6.2":
     after: ["6.1"]
     learn: [omniC, omniD]
     fixed: [frontalA, frontalB, lateralA, lateralB, omniA, omniB]
     ranges: {s_frontal: [-0.18, 0.18], s_lateral: [-0.18, 0.18]}
-    settings: {varianceMultiplier: 2, kernelStdDev: 0.06, samplesToStop: 100, testStates: 4,
+    settings: {varianceMultiplier: 2, kernelStdDev: 0.06, samplesToStop: 100, testStates: 5, testRepeats: 2,
                confirm: {states: 16, repeats: 3}}

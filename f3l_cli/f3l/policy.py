@@ -34,8 +34,8 @@ class Policy:
     """γ(state) = defaults + combine(primitives(state)), over the structure's names.
 
     The shipped policy of ``darwin_slopes_mujoco`` (``f3l export``'s file, learned on MuJoCo),
-    queried on the steepest uphill: the hip pitch offset moves to -29° from the default -25°, the
-    knee's to 51° from 40° and the ankle pitch to 32° from 20°:
+    queried on the steepest uphill: the hip pitch offset moves to -27° from the default -25°, the
+    knee's to 49° from 40° and the ankle pitch to 33° from 20°:
 
     >>> from importlib.resources import files
     >>> from f3l_cli.f3l.policy import Policy
@@ -46,7 +46,7 @@ class Policy:
     'mujoco'
     >>> up = policy.parameters_at({"s_frontal": -0.16, "s_lateral": 0.0})
     >>> round(up["O_hPitch"]), round(up["O_aPitch"])
-    (-29, 32)
+    (-27, 33)
     >>> policy.absolute([[-0.16, 0.0], [0.0, 0.0]]).shape   # (states, parameters), as the task runs them
     (2, 12)
     >>> policy.parameters_at({"s_frontal": -0.5, "s_lateral": 0.0})

@@ -66,6 +66,7 @@ def test_the_hint_rule_refuses_the_cell_search_oracle():
 COMMITTED = [
     ("learning_structures/policies/darwin_slopes_mujoco.npz", "learning_structures/darwin_slopes_mujoco.yaml"),
     ("benchmarks/oracle/darwin_slopes_quick.npz", "benchmarks/oracle/darwin_slopes_quick.yaml"),
+    ("benchmarks/darwin_pilots/mujoco_confirm.npz", "benchmarks/darwin_pilots/mujoco_confirm.yaml"),
     ("benchmarks/darwin_pilots/mujoco_centred_tests.npz", "benchmarks/darwin_pilots/mujoco_centred_tests.yaml"),
     ("benchmarks/darwin_pilots/quick_lean.npz", "benchmarks/darwin_pilots/quick_lean.yaml"),
     ("benchmarks/darwin_pilots/quick_bal.npz", "benchmarks/darwin_pilots/quick_bal.yaml"),
