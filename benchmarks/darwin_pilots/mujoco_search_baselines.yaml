@@ -12,7 +12,8 @@
 # 0.2302 against 0.2274). Here each first walks moves around its baseline's mix at the 5 x 5
 # points (5.2 spread 6 deg, 6.2 spread 4 deg and margin 0.1: the mix 6.1 leaves walks the
 # training states well, so its gains are small, as on step 3's lateral line), and samples half
-# as long (samplesToStop 50) so that the whole run stays inside 4 hours.
+# as long (samplesToStop 50), and a learning-curve point every 360 rollouts instead of 240 (the
+# curves pick nothing), so that the whole run stays inside 4 hours.
 #
 #   gamma_walkSlope = (gamma_frontal + (omniA || omniB)) || (gamma_lateral + (omniC || omniD))
 #
@@ -108,7 +109,7 @@ defaults:
   agingFactor: 2.0e-4
   batchSize: 2
   checkpointEvery: 10
-  testEvery: 240  # a learning-curve point every 240 rollouts (run 15: 120)
+  testEvery: 360  # a learning-curve point every 360 rollouts (run 15: 120, run 16: 240)
   testStates: 5
   testRepeats: 3  # each learning-curve point: 3 noisy walks per test point (one flips on a late fall)
   testPlacement: centres  # the centres of testStates equal parts of each range, not its ends
