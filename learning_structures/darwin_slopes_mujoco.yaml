@@ -1,14 +1,15 @@
 # The thesis' learning structure for DARwIn-OP walking on slopes (section 5.3.5, Figs. 5.9-5.12),
 # learned by itself on MuJoCo: no hints from outside, every search inside the run, every rollout
 # under servo and IMU noise, on the thesis' own 67 + 33 s episode. Its run, its wall time and its
-# held-out numbers: README ("The robot learns to walk on slopes") and notebook section 25.
+# held-out numbers: README ("The robot learns to walk on slopes") and notebook section 26.
 #
-#   f3l run benchmarks/darwin_pilots/mujoco_omni_between.yaml --workers 2
+#   f3l run benchmarks/darwin_pilots/mujoco_timed.yaml --workers 2
 #
-# A pilot: learning_structures/darwin_slopes_mujoco.yaml (run 14's) with the omni searches of
-# steps 5.1 and 6.1 checked between their points too (`checkBetween: 3`), and the omni steps'
-# learning curves moved off those cells' centres (5 test points per range at the centres, 0,
-# +-0.072 and +-0.144, 2 walks each: 50 walks per curve point, as the 48 before).
+# A pilot: benchmarks/darwin_pilots/mujoco_omni_between.yaml (run 15's) with a learning-curve
+# point every 240 rollouts instead of 120 (`testEvery`): the curves' test walks were 2,590 of run
+# 15's 11,392 walks, and they judge the learning and pick nothing (tests/runs/test_runs_curves.py:
+# the primitives a run learns do not depend on testEvery), so it should learn what run 15 learned
+# in 1,150 walks fewer; walked fresh, without --reuse, it times a whole run of the structure.
 #
 #   gamma_walkSlope = (gamma_frontal + (omniA || omniB)) || (gamma_lateral + (omniC || omniD))
 #
@@ -104,7 +105,7 @@ defaults:
   agingFactor: 2.0e-4
   batchSize: 2
   checkpointEvery: 10
-  testEvery: 120
+  testEvery: 240  # a learning-curve point every 240 rollouts (run 15: 120)
   testStates: 5
   testRepeats: 3  # each learning-curve point: 3 noisy walks per test point (one flips on a late fall)
   testPlacement: centres  # the centres of testStates equal parts of each range, not its ends
