@@ -1,12 +1,10 @@
 """`f3l bench crkr --learner` and `f3l bench contextual`: the learners side by side, one JSON contract."""
 
 import json
-import os
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from f3l_process import f3l
 
 from f3l_cli.bench.chapter3 import PROBLEMS as CHAPTER3
 from f3l_cli.bench.contextual import PROBLEMS as CONTEXTUAL
@@ -15,13 +13,6 @@ from f3l_cli.bench.protocol import run_benchmark, summary_rows
 from f3l_cli.commands.bench import parse_overrides
 from f3l_cli.errors import InputError, SettingsError
 from f3l_cli.tasks.contextual import ContextualRosenbrock, ContextualSphere, rosenbrock, sphere
-
-ENV = dict(os.environ, OPENBLAS_NUM_THREADS="1")
-
-
-def f3l(*args):
-    return subprocess.run([sys.executable, "-m", "f3l_cli", *map(str, args)], capture_output=True, text=True,
-                          env=ENV, timeout=120)
 
 
 def test_bench_crkr_runs_the_learners_side_by_side(tmp_path):

@@ -2,22 +2,14 @@
 mistaken options, outputs that cannot be written, tasks that return something that is not a
 cost, and the conveniences (`--version`, completion, plain help)."""
 
-import os
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+from f3l_process import ENV, f3l
 
 HERE = Path(__file__).parent
 STRUCTURE = HERE.parent / "runs" / "structure_small.yaml"
-F3L = [sys.executable, "-m", "f3l_cli"]
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
-
-
-def f3l(*args, cwd=None, env=None):
-    return subprocess.run([*F3L, *map(str, args)], capture_output=True, text=True, timeout=300, cwd=cwd,
-                          env=env or ENV)
 
 
 # -- 4. `f3l walk` checks every output before it simulates ----------------------------------------

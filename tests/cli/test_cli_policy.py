@@ -2,19 +2,15 @@
 with other task options, walk the robot with it."""
 
 import json
-import os
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from f3l_process import f3l
 
 from f3l_cli.f3l.policy import Policy
 from f3l_cli.runs.export import run_policy
 
-F3L = [sys.executable, "-m", "f3l_cli"]
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
 ROOT = Path(__file__).parents[2]
 
 STRUCTURE = '''
@@ -37,18 +33,11 @@ result: [front, side]
 '''
 
 
-def f3l(*args, cwd, check=True):
-    out = subprocess.run([*F3L, *map(str, args)], cwd=cwd, env=ENV, capture_output=True, text=True, timeout=300)
-    if check and out.returncode != 0:
-        raise AssertionError(f"f3l {' '.join(map(str, args))} exited {out.returncode}\n{out.stderr}")
-    return out
-
-
 @pytest.fixture(scope="module")
 def finished(tmp_path_factory):
     work = tmp_path_factory.mktemp("policy")
     (work / "tiny.yaml").write_text(STRUCTURE)
-    run = f3l("run", "tiny.yaml", "--out", "runs", cwd=work).stdout.strip()
+    run = f3l("run", "tiny.yaml", "--out", "runs", cwd=work, check=True).stdout.strip()
     return work, work / run
 
 
@@ -60,7 +49,7 @@ def test_export_round_trips_the_final_policy_without_the_run_directory(finished,
     work, run = finished
     copy = tmp_path / "run"
     shutil.copytree(run, copy)
-    f3l("export", copy, "-o", tmp_path / "p.npz", cwd=work)
+    f3l("export", copy, "-o", tmp_path / "p.npz", cwd=work, check=True)
     policy, plan, rd = run_policy(run)
     states = np.array([[-0.15, 0.1], [0.0, 0.0], [0.12, -0.17]])
     primitives = run_primitives(plan, rd)  # the run's own primitives, mixed here by hand
@@ -78,12 +67,12 @@ def test_export_round_trips_the_final_policy_without_the_run_directory(finished,
 
 def test_policy_show_prints_the_parameters_at_a_state(finished, tmp_path):
     work, run = finished
-    f3l("export", run, "-o", tmp_path / "p.npz", cwd=work)
+    f3l("export", run, "-o", tmp_path / "p.npz", cwd=work, check=True)
     shown = json.loads(f3l("policy", "show", tmp_path / "p.npz", "--state", "s_frontal=-0.1,s_lateral=0.05",
-                           "--json", cwd=work).stdout)
+                           "--json", cwd=work, check=True).stdout)
     expected = Policy.load(tmp_path / "p.npz").parameters_at({"s_frontal": -0.1, "s_lateral": 0.05})
     assert shown["parameters"] == pytest.approx(expected, abs=0, rel=0)
-    table = f3l("policy", "show", tmp_path / "p.npz", "--state", "s_frontal=-0.1,s_lateral=0.05", cwd=work).stdout
+    table = f3l("policy", "show", tmp_path / "p.npz", "--state", "s_frontal=-0.1,s_lateral=0.05", cwd=work, check=True).stdout
     assert "O_hPitch" in table and "offset" in table
     bad = f3l("policy", "show", tmp_path / "p.npz", "--state", "s_frontal=-0.1", cwd=work, check=False)
     assert bad.returncode != 0 and "missing: s_lateral" in bad.stderr and "Traceback" not in bad.stderr
@@ -93,9 +82,9 @@ def test_policy_show_prints_the_parameters_at_a_state(finished, tmp_path):
 
 def test_evaluate_a_policy_file_uses_the_structures_evaluation_block_and_matches_the_run(finished, tmp_path):
     work, run = finished
-    f3l("export", run, "-o", tmp_path / "p.npz", cwd=work)
-    f3l("evaluate", tmp_path / "p.npz", "--out", tmp_path / "from_file", cwd=work)
-    f3l("evaluate", run, "--out", tmp_path / "from_run", cwd=work)
+    f3l("export", run, "-o", tmp_path / "p.npz", cwd=work, check=True)
+    f3l("evaluate", tmp_path / "p.npz", "--out", tmp_path / "from_file", cwd=work, check=True)
+    f3l("evaluate", run, "--out", tmp_path / "from_run", cwd=work, check=True)
     a = json.loads((tmp_path / "from_file" / "grid.json").read_text())
     b = json.loads((tmp_path / "from_run" / "grid.json").read_text())
     assert a["grid"] == {"s_frontal": [-0.16, 0.16, 3], "s_lateral": [0.0, 0.0, 1]}  # the structure's block
@@ -114,9 +103,9 @@ def test_a_bad_policy_file_is_a_clear_error(tmp_path):
 
 def test_walk_with_a_policy_runs_its_parameters_at_the_slopes(finished, tmp_path):
     work, run = finished
-    f3l("export", run, "-o", tmp_path / "p.npz", cwd=work)
+    f3l("export", run, "-o", tmp_path / "p.npz", cwd=work, check=True)
     out = json.loads(f3l("walk", "--policy", tmp_path / "p.npz", "--s-frontal", "-0.1", "--fade", "1", "--hold", "1",
-                         "--param", "A_balancingLeft=12", cwd=work).stdout)
+                         "--param", "A_balancingLeft=12", cwd=work, check=True).stdout)
     expected = Policy.load(tmp_path / "p.npz").parameters_at({"s_frontal": -0.1, "s_lateral": 0.0})
     expected["A_balancingLeft"] = 12.0  # --param wins
     assert out["params"] == pytest.approx(expected, rel=0, abs=0)
@@ -208,14 +197,14 @@ def test_walk_with_a_policy_uses_its_tasks_controller_values_for_it_and_the_defa
     from dataclasses import replace
 
     work, run = finished
-    f3l("export", run, "-o", tmp_path / "p.npz", cwd=work)
+    f3l("export", run, "-o", tmp_path / "p.npz", cwd=work, check=True)
     policy = Policy.load(tmp_path / "p.npz")
     replace(policy, task_options={"controller": {"eta_pitch": -0.2}}).save(tmp_path / "c.npz")
     args = ("walk", "--policy", tmp_path / "c.npz", "--s-frontal", "-0.1", "--fade", "1", "--hold", "1")
-    out = json.loads(f3l(*args, "--compare", cwd=work).stdout)
+    out = json.loads(f3l(*args, "--compare", cwd=work, check=True).stdout)
     assert out["params"]["eta_pitch"] == -0.2
     plain = json.loads(f3l("walk", "--policy", tmp_path / "p.npz", "--s-frontal", "-0.1", "--fade", "1",
-                           "--hold", "1", "--compare", cwd=work).stdout)
+                           "--hold", "1", "--compare", cwd=work, check=True).stdout)
     assert "eta_pitch" not in plain["params"]
     assert out["defaults"] != plain["defaults"]  # the defaults walked with the gain too
-    assert json.loads(f3l(*args, "--param", "eta_pitch=0.5", cwd=work).stdout)["params"]["eta_pitch"] == 0.5
+    assert json.loads(f3l(*args, "--param", "eta_pitch=0.5", cwd=work, check=True).stdout)["params"]["eta_pitch"] == 0.5

@@ -4,20 +4,13 @@ editable install, which points at the top-level folders). `.ci/wheel_check` runs
 a wheel."""
 
 import json
-import os
-import subprocess
-import sys
 import tomllib
 from pathlib import Path
 
+from f3l_process import f3l
+
 ROOT = Path(__file__).resolve().parents[2]
 SHIPPED = sorted(p.stem for p in (ROOT / "learning_structures").glob("*.yaml"))
-F3L = [sys.executable, "-m", "f3l_cli"]
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
-
-
-def f3l(*args, cwd):
-    return subprocess.run([*F3L, *map(str, args)], capture_output=True, text=True, timeout=300, cwd=cwd, env=ENV)
 
 
 def test_structures_lists_every_shipped_structure_with_a_description(tmp_path):

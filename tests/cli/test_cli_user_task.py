@@ -3,13 +3,10 @@
 import csv
 import json
 import os
-import subprocess
 import sys
 
 import pytest
-
-F3L = [sys.executable, "-m", "f3l_cli"]
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
+from f3l_process import ENV, f3l
 
 TASK = '''
 import math
@@ -57,13 +54,6 @@ steps:
 '''
 
 
-def f3l(*args, cwd, check=True):
-    proc = subprocess.run([*F3L, *map(str, args)], capture_output=True, text=True, env=ENV, cwd=cwd, timeout=120)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"f3l {args} exited {proc.returncode}:\n{proc.stderr}")
-    return proc
-
-
 @pytest.fixture
 def project(tmp_path):
     folder = tmp_path / "my_project"
@@ -77,10 +67,10 @@ def project(tmp_path):
 
 def test_user_task_learns_and_evaluate_shows_it(project):
     folder, cwd = project
-    run = f3l("run", folder / "reach.yaml", "--out", cwd / "runs", cwd=cwd)
+    run = f3l("run", folder / "reach.yaml", "--out", cwd / "runs", cwd=cwd, check=True)
     run_dir = run.stdout.strip().splitlines()[-1]
     assert "Traceback" not in run.stderr
-    ev = f3l("evaluate", run_dir, "--grid", "s=-1:1:9", "--grid", "w=0:2:5", "--json", cwd / "e.json", cwd=cwd)
+    ev = f3l("evaluate", run_dir, "--grid", "s=-1:1:9", "--grid", "w=0:2:5", "--json", cwd / "e.json", cwd=cwd, check=True)
     report = json.loads((cwd / "e.json").read_text())
     assert len(report["cells"]) == 45
     assert set(report["cells"][0]) >= {"state", "cost", "default_cost"}
@@ -96,7 +86,7 @@ def test_user_task_learns_and_evaluate_shows_it(project):
     assert report["curves"]["1"][0][0] == 0 and len(report["curves"]["1"]) >= 6
     # grid cells in two worker processes give the same numbers
     f3l("evaluate", run_dir, "--grid", "s=-1:1:9", "--grid", "w=0:2:5", "--workers", 2, "--json", cwd / "e2.json",
-        "--out", cwd / "report2", cwd=cwd)
+        "--out", cwd / "report2", cwd=cwd, check=True)
     assert json.loads((cwd / "e2.json").read_text())["cells"] == report["cells"]
 
 
@@ -104,8 +94,9 @@ def test_faulty_task_records_failures_and_keeps_learning(project):
     folder, cwd = project
     (folder / "faulty.yaml").write_text(STRUCTURE.replace("mytask:Reach", "mytask:Faulty")
                                         .replace("{learn: [amplitude, bowl],", "{learn: [amplitude, bowl], ranges: {s: [-1, 1]},"))
-    run = f3l("run", folder / "faulty.yaml", "--run-dir", cwd / "run", "--set", "defaults.maxFailedRollouts=1000", cwd=cwd)
-    info = json.loads(f3l("inspect", cwd / "run", "--json", cwd=cwd).stdout)
+    run = f3l("run", folder / "faulty.yaml", "--run-dir", cwd / "run", "--set", "defaults.maxFailedRollouts=1000", cwd=cwd,
+              check=True)
+    info = json.loads(f3l("inspect", cwd / "run", "--json", cwd=cwd, check=True).stdout)
     step = info["steps"]["1"]
     assert step["failed"] > 0 and step["status"] == "COMPLETED"
     from f3l_cli.recording.mcap_io import read_messages
@@ -167,10 +158,10 @@ def test_broken_structures_are_refused_without_traceback(project, edit, fragment
 
 def test_graph_and_validate_outputs(project):
     folder, cwd = project
-    assert "ok (1 steps" in f3l("validate", folder / "reach.yaml", cwd=cwd).stdout
-    mermaid = f3l("graph", folder / "reach.yaml", "--format", "mermaid", cwd=cwd).stdout
+    assert "ok (1 steps" in f3l("validate", folder / "reach.yaml", cwd=cwd, check=True).stdout
+    mermaid = f3l("graph", folder / "reach.yaml", "--format", "mermaid", cwd=cwd, check=True).stdout
     assert mermaid.startswith("flowchart TD") and "mutual learn amplitude + bowl" in mermaid
-    resolved = json.loads(f3l("validate", folder / "reach.yaml", "--resolved", cwd=cwd).stdout)
+    resolved = json.loads(f3l("validate", folder / "reach.yaml", "--resolved", cwd=cwd, check=True).stdout)
     assert resolved["steps"]["1"]["learn"]["bowl"]["settings"]["lambda"] == 2.0
 
 
@@ -196,8 +187,8 @@ def test_a_user_tasks_reporting_names_its_reports_fields_and_judges_by_its_toler
     (folder / "slippery.py").write_text(SLIPPERY)
     (folder / "slippery.yaml").write_text(STRUCTURE.replace("mytask:Reach", "slippery:Slippery")
                                           .replace("samplesToStop: 600", "samplesToStop: 100"))
-    run = f3l("run", folder / "slippery.yaml", "--run-dir", cwd / "run", cwd=cwd).stdout.strip().splitlines()[-1]
-    ev = f3l("evaluate", run, "--grid", "s=-1:1:5", "--grid", "w=0:2:3", "--json", cwd / "e.json", cwd=cwd)
+    run = f3l("run", folder / "slippery.yaml", "--run-dir", cwd / "run", cwd=cwd, check=True).stdout.strip().splitlines()[-1]
+    ev = f3l("evaluate", run, "--grid", "s=-1:1:5", "--grid", "w=0:2:3", "--json", cwd / "e.json", cwd=cwd, check=True)
     report = json.loads((cwd / "e.json").read_text())
     cells = report["cells"]
     assert report["tolerance"] == 0.01
@@ -208,7 +199,7 @@ def test_a_user_tasks_reporting_names_its_reports_fields_and_judges_by_its_toler
     with open(os.path.join(ev.stdout.strip(), "grid.csv")) as f:
         assert next(csv.reader(f))[-4:] == ["slipped", "default_slipped", "effort", "default_effort"]
     assert f"slips {report['slips']} vs {report['default_slips']} (S)" in " ".join(ev.stderr.split())
-    held = f3l("evaluate", run, "--random", 8, "--json", cwd / "r.json", cwd=cwd)
+    held = f3l("evaluate", run, "--random", 8, "--json", cwd / "r.json", cwd=cwd, check=True)
     stats = json.loads((cwd / "r.json").read_text())["held_out"]
     assert {"slip_rate", "slip_rate_95", "states_with_a_slip", "default_slip_rate", "slip_ratio"} <= set(stats)
     assert "slip rate" in " ".join(held.stderr.split())
@@ -231,10 +222,10 @@ def test_a_task_drawing_from_numpys_global_generator_is_warned_about_once(projec
     (folder / "noisy.py").write_text(GLOBAL_NOISE)
     (folder / "noisy.yaml").write_text(STRUCTURE.replace("mytask:Reach", "noisy:GlobalNoise"))
     short = ["--set", "steps.1.settings.samplesToStop=50"]
-    noisy = f3l("run", folder / "noisy.yaml", "--run-dir", cwd / "noisy", *short, cwd=cwd)
+    noisy = f3l("run", folder / "noisy.yaml", "--run-dir", cwd / "noisy", *short, cwd=cwd, check=True)
     assert noisy.stderr.count("warning: the task draws from numpy's global random state") == 1, noisy.stderr
     assert "give cost() a keyword rng" in (cwd / "noisy" / "console.log").read_text()
-    quiet = f3l("run", folder / "reach.yaml", "--run-dir", cwd / "quiet", *short, cwd=cwd)
+    quiet = f3l("run", folder / "reach.yaml", "--run-dir", cwd / "quiet", *short, cwd=cwd, check=True)
     assert "global random state" not in quiet.stderr
 
 
@@ -259,22 +250,21 @@ def test_a_worker_that_dies_is_replaced_and_its_rollout_retried(project):
     (folder / "crashy.yaml").write_text(STRUCTURE.replace("mytask:Reach", "crashy:Crashy")
                                         .replace("samplesToStop: 600", "samplesToStop: 100, batchSize: 2"))
     env = {**ENV, "CRASH_MARKER": str(cwd / "crashed")}
-    proc = subprocess.run([*F3L, "run", str(folder / "crashy.yaml"), "--run-dir", str(cwd / "run"), "--workers", "2"],
-                          capture_output=True, text=True, env=env, cwd=cwd, timeout=120)
+    proc = f3l("run", folder / "crashy.yaml", "--run-dir", cwd / "run", "--workers", "2", env=env, cwd=cwd)
     assert proc.returncode == 0, proc.stderr
     assert (cwd / "crashed").exists()  # it did crash once
-    info = json.loads(f3l("inspect", cwd / "run", "--json", cwd=cwd).stdout)
+    info = json.loads(f3l("inspect", cwd / "run", "--json", cwd=cwd, check=True).stdout)
     assert info["steps"]["1"]["failed"] == 0  # and the rollout was retried, not lost
-    serial = subprocess.run([*F3L, "run", str(folder / "crashy.yaml"), "--run-dir", str(cwd / "serial")],
-                            capture_output=True, text=True, env=env, cwd=cwd, timeout=120)
+    serial = f3l("run", folder / "crashy.yaml", "--run-dir", cwd / "serial", env=env, cwd=cwd)
     assert serial.returncode == 0, serial.stderr
-    assert json.loads(f3l("inspect", cwd / "serial", "--json", cwd=cwd).stdout)["primitives"] == info["primitives"]
+    serial_info = json.loads(f3l("inspect", cwd / "serial", "--json", cwd=cwd, check=True).stdout)
+    assert serial_info["primitives"] == info["primitives"]
 
 
 def test_user_modules_are_found_in_the_working_directory_too(tmp_path):
     (tmp_path / "mytask.py").write_text(TASK)
     (tmp_path / "structures").mkdir()
     (tmp_path / "structures" / "reach.yaml").write_text(STRUCTURE.replace("samplesToStop: 600", "samplesToStop: 50"))
-    proc = f3l("run", "structures/reach.yaml", "--run-dir", "run", cwd=tmp_path)
+    proc = f3l("run", "structures/reach.yaml", "--run-dir", "run", cwd=tmp_path, check=True)
     assert proc.stdout.strip().endswith("run")
-    assert json.loads(f3l("inspect", "run", "--json", cwd=tmp_path).stdout)["status"] == "COMPLETED"
+    assert json.loads(f3l("inspect", "run", "--json", cwd=tmp_path, check=True).stdout)["status"] == "COMPLETED"

@@ -1,19 +1,16 @@
 """A noisy user task and its structure, and how the execution tests run and read runs."""
 
 import json
-import os
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
+from f3l_process import ENV, F3L, f3l
 
 HERE = Path(__file__).parent
-F3L = [sys.executable, "-m", "f3l_cli"]
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
 
 STRUCTURE = """
 name: noisy
@@ -39,13 +36,6 @@ def write_structure(folder: Path, samples: int = 150, options: str = "{}") -> Pa
     return path
 
 
-def f3l(*args, check=True, timeout=180):
-    proc = subprocess.run([*F3L, *map(str, args)], capture_output=True, text=True, env=ENV, timeout=timeout)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"f3l {' '.join(map(str, args))} exited {proc.returncode}:\n{proc.stderr}")
-    return proc
-
-
 def kill_when(args, path: Path, delay: float = 0.0) -> tuple[int, str]:
     """`f3l ARGS` as a subprocess, killed with -9 ``delay`` s after ``path`` appears (or at once if
     it has not within 60 s, or the process ended first); its return code and stderr."""
@@ -61,7 +51,7 @@ def kill_when(args, path: Path, delay: float = 0.0) -> tuple[int, str]:
 
 
 def fingerprints(run_dir: Path) -> dict:
-    info = json.loads(f3l("inspect", run_dir, "--json").stdout)
+    info = json.loads(f3l("inspect", run_dir, "--json", check=True).stdout)
     assert info["status"] == "COMPLETED", info["status"]
     return {name: p["sha256"] for name, p in info["primitives"].items()}
 

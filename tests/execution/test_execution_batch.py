@@ -126,7 +126,8 @@ def test_a_runs_digests_do_not_depend_on_workers_or_batches(tmp_path, tools):
     batched.write_text(batched.read_text().replace("NoisyReach", "BatchedNoisyReach"))
     runs = {"plain-w2": (plain, 2), "batched-w1": (batched, 1), "batched-w2": (batched, 2)}
     for name, (structure, workers) in runs.items():
-        tools.f3l("run", structure, "--run-dir", tmp_path / name, "--workers", workers, "--set", "defaults.batchSize=4")
+        tools.f3l("run", structure, "--run-dir", tmp_path / name, "--workers", workers, "--set", "defaults.batchSize=4",
+                  check=True)
     prints = [tools.fingerprints(tmp_path / name) for name in runs]
     assert prints[0] == prints[1] == prints[2]
     recorded = [tools.rollouts(tmp_path / name) for name in runs]
@@ -153,7 +154,8 @@ steps:
 def test_a_robot_runs_digests_do_not_depend_on_its_workers(tmp_path, tools):
     (tmp_path / "s.yaml").write_text(ROBOT_RUN)
     for workers in (1, 2):  # one batch of 4 robots, or two of 2
-        tools.f3l("run", tmp_path / "s.yaml", "--run-dir", tmp_path / f"w{workers}", "--workers", workers)
+        tools.f3l("run", tmp_path / "s.yaml", "--run-dir", tmp_path / f"w{workers}", "--workers", workers,
+                  check=True)
     assert tools.fingerprints(tmp_path / "w1") == tools.fingerprints(tmp_path / "w2")
     recorded = [tools.rollouts(tmp_path / f"w{w}") for w in (1, 2)]
     walks = [{k: (m["cost"], m["info"]) for k, m in r.items()} for r in recorded]

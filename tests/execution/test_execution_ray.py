@@ -114,7 +114,8 @@ def test_a_hanging_rollout_on_ray_is_stopped(local_ray, tmp_path, tools):
 def test_ctrl_c_under_ray_checkpoints_and_resumes_locally(tmp_path, tools):
     """The command line end to end, in its own process with its own local Ray."""
     structure = tools.write_structure(tmp_path / "user", options="{sleep_s: 0.01}")
-    tools.f3l("run", structure, "--run-dir", tmp_path / "reference", "--workers", 2, "--set", "defaults.batchSize=4")
+    tools.f3l("run", structure, "--run-dir", tmp_path / "reference", "--workers", 2, "--set", "defaults.batchSize=4",
+              check=True)
     run_dir = tmp_path / "ray"
     proc = subprocess.Popen([*tools.F3L, "run", str(structure), "--run-dir", str(run_dir), "--executor", "ray",
                              "--workers", "2", "--set", "defaults.batchSize=4"],
@@ -126,5 +127,5 @@ def test_ctrl_c_under_ray_checkpoints_and_resumes_locally(tmp_path, tools):
     out, err = proc.communicate(timeout=120)
     assert proc.returncode == 130, err
     assert f"f3l resume {run_dir}" in err and "Traceback" not in err and out == ""
-    tools.f3l("resume", run_dir, "--workers", 1)
+    tools.f3l("resume", run_dir, "--workers", 1, check=True)
     assert tools.fingerprints(run_dir) == tools.fingerprints(tmp_path / "reference")

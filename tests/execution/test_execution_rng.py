@@ -89,7 +89,7 @@ def test_sample_repeats_walk_each_sample_with_generators_of_their_own(tmp_path, 
 def test_three_kill9_and_resume_cycles_end_with_the_uninterrupted_result(tmp_path, tools):
     structure = tools.write_structure(tmp_path / "user", samples=160, options="{sleep_s: 0.01}")
     batch = ["--set", "defaults.batchSize=4"]
-    tools.f3l("run", structure, "--run-dir", tmp_path / "reference", "--workers", 2, *batch)
+    tools.f3l("run", structure, "--run-dir", tmp_path / "reference", "--workers", 2, *batch, check=True)
     rng = random.Random(9)
     run_dir = tmp_path / "killed"
     rc, err = tools.kill_when(["run", structure, "--run-dir", run_dir, "--workers", 1, *batch],
@@ -100,6 +100,6 @@ def test_three_kill9_and_resume_cycles_end_with_the_uninterrupted_result(tmp_pat
                                   rng.uniform(0.2, 0.6))
         kills.append(rc)
     assert kills == [-9, -9, -9], err  # each process was killed before it finished
-    tools.f3l("resume", run_dir, "--workers", 2)
+    tools.f3l("resume", run_dir, "--workers", 2, check=True)
     assert tools.fingerprints(run_dir) == tools.fingerprints(tmp_path / "reference")
     assert _draws(tools, run_dir) == _draws(tools, tmp_path / "reference")

@@ -6,10 +6,10 @@ confirmation's walks, and through `f3l run` and `f3l inspect`."""
 
 import json
 import subprocess
-import sys
 
 import numpy as np
 import pytest
+from f3l_process import F3L, f3l
 
 from f3l_cli.crkr import unit_from_state_dict
 from f3l_cli.f3l.compiler import compile_source
@@ -140,25 +140,14 @@ def test_a_checkpoint_among_the_confirmations_walks_ends_bit_identically():
     assert restored.confirm.keeps_start() == plain.confirm.keeps_start()
 
 
-ENV_KEYS = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
-
-
-def f3l(*args):
-    import os
-    done = subprocess.run([sys.executable, "-m", "f3l_cli", *map(str, args)], capture_output=True, text=True,
-                          env={**os.environ, **ENV_KEYS}, timeout=300)
-    assert done.returncode == 0, done.stderr
-    return done.stdout
-
-
 def test_a_run_records_the_confirmation_and_inspect_tells_which_mix_it_kept(tmp_path):
     (tmp_path / "s.yaml").write_text(STRUCTURE)
-    f3l("run", tmp_path / "s.yaml", "--run-dir", tmp_path / "run")
+    f3l("run", tmp_path / "s.yaml", "--run-dir", tmp_path / "run", check=True)
     from f3l_cli.recording.mcap_io import read_messages
     statuses = [m["status"] for _, _, m in read_messages(tmp_path / "run" / "recording.mcap", ["/f3l/rollout"])]
     assert statuses[-WALKS:] == ["confirmed"] * WALKS and "confirmed" not in statuses[:-WALKS]
     loop, _, _, walks = walk_step()  # the same step, in process
-    shown = f3l("inspect", tmp_path / "run")
+    shown = f3l("inspect", tmp_path / "run", check=True).stdout
     assert "a confirmation of 16 walks last" in shown
     kept = "start" if loop.confirm.keeps_start() else "end"
     assert (f"confirmed: kept the sampling's {kept} (mean cost {np.mean([w[3] for w in walks[:8]]):.4g} at the end, "
@@ -173,6 +162,5 @@ def test_a_run_records_the_confirmation_and_inspect_tells_which_mix_it_kept(tmp_
 def test_a_confirmation_that_cannot_be_meant_is_refused_by_validate(one_error_line, tmp_path, change, fragment):
     text = STRUCTURE.replace("confirm: {states: 4, repeats: 2}", change)
     (tmp_path / "bad.yaml").write_text(text)
-    done = subprocess.run([sys.executable, "-m", "f3l_cli", "validate", tmp_path / "bad.yaml"], capture_output=True,
-                          text=True)
+    done = subprocess.run([*F3L, "validate", tmp_path / "bad.yaml"], capture_output=True, text=True)
     one_error_line(done, fragment)

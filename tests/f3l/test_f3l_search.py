@@ -3,14 +3,13 @@ states, walked inside the run; each point's best becomes a hint. Checked against
 computations on the synthetic task, and by killing a real `f3l run` in the middle of a search."""
 
 import json
-import os
 import signal
 import subprocess
-import sys
 import time
 
 import numpy as np
 import pytest
+from f3l_process import ENV, F3L, f3l
 
 from f3l_cli.crkr import CrKRPlusPlus
 from f3l_cli.f3l.compiler import compile_source
@@ -466,23 +465,12 @@ def test_a_search_that_cannot_be_meant_is_refused_by_validate(one_error_line, tm
     text = STRUCTURE.replace("search: {rollouts: 64, states: 3, spread: 4.0,", change)
     assert text != STRUCTURE
     (tmp_path / "bad.yaml").write_text(text)
-    done = subprocess.run([sys.executable, "-m", "f3l_cli", "validate", tmp_path / "bad.yaml"], capture_output=True,
-                          text=True)
+    done = subprocess.run([*F3L, "validate", tmp_path / "bad.yaml"], capture_output=True, text=True)
     one_error_line(done, fragment)
 
 
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
-
-
-def f3l(*args):
-    done = subprocess.run([sys.executable, "-m", "f3l_cli", *map(str, args)], capture_output=True, text=True,
-                          env=ENV, timeout=300)
-    assert done.returncode == 0, done.stderr
-    return done
-
-
 def fingerprints(run_dir):
-    info = json.loads(f3l("inspect", run_dir, "--json").stdout)
+    info = json.loads(f3l("inspect", run_dir, "--json", check=True).stdout)
     return {name: p["sha256"] for name, p in info["primitives"].items()}, info
 
 
@@ -490,13 +478,13 @@ def test_a_run_killed_in_its_search_resumes_bit_identically(tmp_path):
     (tmp_path / "s.yaml").write_text(STRUCTURE.replace("samplesToStop: 60", "samplesToStop: 400")
                                      .replace("recheck: 2,", "recheck: 2, recheckWithin: 0.03,"))
     reference = tmp_path / "ref"
-    f3l("run", tmp_path / "s.yaml", "--run-dir", reference)
+    f3l("run", tmp_path / "s.yaml", "--run-dir", reference, check=True)
     expected, info = fingerprints(reference)
     from f3l_cli.recording.mcap_io import read_messages
     statuses = [m["status"] for _, _, m in read_messages(reference / "recording.mcap", ["/f3l/rollout"])]
     assert statuses[:118].count("searched") == 118 and "searched" not in statuses[118:]
     run_dir = tmp_path / "run"
-    proc = subprocess.Popen([sys.executable, "-m", "f3l_cli", "run", tmp_path / "s.yaml", "--run-dir", run_dir],
+    proc = subprocess.Popen([*F3L, "run", tmp_path / "s.yaml", "--run-dir", run_dir],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=ENV)
     end = time.time() + 60
     while not (run_dir / "steps" / "1" / "checkpoint.npz").exists() and time.time() < end and proc.poll() is None:
@@ -508,21 +496,21 @@ def test_a_run_killed_in_its_search_resumes_bit_identically(tmp_path):
     assert not meta["search"]["over"] and meta["search"]["told"] > 0  # killed while searching
     told = meta["search"]["told"]
     shown = f"searching: {told} of 64 first walks" if told < 64 else f"searching: {told - 64} of at most 54 rechecks"
-    assert shown in f3l("inspect", run_dir).stdout  # inspect says how far the search is
-    f3l("resume", run_dir)
+    assert shown in f3l("inspect", run_dir, check=True).stdout  # inspect says how far the search is
+    f3l("resume", run_dir, check=True)
     got, info = fingerprints(run_dir)
     assert got == expected and info["status"] == "COMPLETED"
 
 
 def test_a_run_with_checks_between_records_them_as_search_rollouts_and_inspect_counts_them(tmp_path):
     (tmp_path / "s.yaml").write_text(STRUCTURE.replace("hintCost: 0.001}", "hintCost: 0.001, checkBetween: 2}"))
-    f3l("run", tmp_path / "s.yaml", "--run-dir", tmp_path / "run")
+    f3l("run", tmp_path / "s.yaml", "--run-dir", tmp_path / "run", check=True)
     from f3l_cli.recording.mcap_io import read_messages
     statuses = [m["status"] for _, _, m in read_messages(tmp_path / "run" / "recording.mcap", ["/f3l/rollout"])]
     loop, walks = checked_between(penalised=False)  # the same search, driven in process
     searched = len(walks)
     assert searched > 64 + 54 and statuses[:searched].count("searched") == searched
     assert "searched" not in statuses[searched:]
-    shown = f3l("inspect", tmp_path / "run").stdout
+    shown = f3l("inspect", tmp_path / "run", check=True).stdout
     assert "a search of 64 walks and 54 rechecks and at most 48 checks between its points first" in shown
 

@@ -4,11 +4,10 @@ intervals. MuJoCo episodes of 3 s with servo and IMU noise keep it quick."""
 
 import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
+from f3l_process import f3l
 from scipy.optimize import brentq
 
 from f3l_cli.errors import StructureError
@@ -30,12 +29,6 @@ steps:
   "1": {learn: [frontal], ranges: {s_frontal: [-0.1, 0.1], s_lateral: 0},
         settings: {samplesToStop: 2, maxRollouts: 2, varianceMultiplier: 400}}
 """
-
-
-def f3l(*args, cwd):
-    done = subprocess.run([sys.executable, "-m", "f3l_cli", *map(str, args)], cwd=cwd, capture_output=True,
-                          text=True)
-    return done
 
 
 def test_held_out_states_lie_in_the_box_and_follow_their_own_seed():

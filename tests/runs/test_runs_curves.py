@@ -5,27 +5,22 @@ one worker and on two). So a structure may thin its curves to save walks and sti
 learned."""
 
 import json
-import os
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+from f3l_process import f3l
 
 STRUCTURE = Path(__file__).parent / "structure_small.yaml"
 SEARCHED = ["--set", "steps.1.settings={search: {rollouts: 60, rounds: 2, restart: 0.2, focus: 0.75, states: 3, "
             "spread: 4.0, finalists: 2, recheck: 2, recheckWithin: 0.02, margin: 0.1, hintCost: 0.001, checkBetween: 2}, "
             "confirm: {states: 4, repeats: 2}, sampleRepeats: 2}",
             "--set", "steps.6.settings.confirm={states: 4, repeats: 2}", "--set", "defaults.samplesToStop=120"]
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
 
 
 def learned(run_dir, *args):
     """The run's primitives' SHA-256 and how many curve points it walked."""
-    subprocess.run([sys.executable, "-m", "f3l_cli", "run", str(STRUCTURE), "--run-dir", str(run_dir), *SEARCHED, *args],
-                   check=True, capture_output=True, env=ENV, timeout=300)
-    info = json.loads(subprocess.run([sys.executable, "-m", "f3l_cli", "inspect", str(run_dir), "--json"],
-                                     check=True, capture_output=True, text=True, env=ENV).stdout)
+    f3l("run", STRUCTURE, "--run-dir", run_dir, *SEARCHED, *args, check=True)
+    info = json.loads(f3l("inspect", run_dir, "--json", check=True).stdout)
     assert info["status"] == "COMPLETED"
     points = sum(len(step.get("curve") or []) for step in info["steps"].values())  # branch, merge: none
     return {n: p["sha256"] for n, p in info["primitives"].items()}, points

@@ -8,25 +8,18 @@ import os
 import shutil
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
+from f3l_process import ENV, F3L, f3l
 
 from f3l_cli.recording.mcap_io import read_messages
 
 HERE = Path(__file__).parent
 STRUCTURE = HERE / "structure_small.yaml"
 QUICK = ["--set", "defaults.samplesToStop=40", "--set", "steps.6.settings.samplesToStop=20"]
-F3L = [sys.executable, "-m", "f3l_cli"]
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
-
-
-def f3l(*args, env=None, timeout=120, cwd=None):
-    return subprocess.run([*F3L, *map(str, args)], capture_output=True, text=True, env=env or ENV, timeout=timeout,
-                          cwd=cwd)
 
 
 def inspect(run_dir) -> dict:
@@ -308,7 +301,8 @@ def test_reading_an_unfinished_runs_policy_says_what_holds_it_back(tmp_path, one
 
 
 def test_inspect_shows_the_overrides_and_runs_lists_runs_side_by_side(finished, tmp_path):
-    assert "overrides: defaults.samplesToStop=40 steps.6.settings.samplesToStop=20" in f3l("inspect", finished).stdout
+    shown = f3l("inspect", finished).stdout
+    assert "overrides: defaults.samplesToStop=40 steps.6.settings.samplesToStop=20" in shown
     folder = tmp_path / "runs"
     shutil.copytree(finished, folder / "a")
     shutil.copytree(finished, folder / "b")

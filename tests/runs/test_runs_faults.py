@@ -1,25 +1,17 @@
 """Damaged or foreign run directories and recordings are refused by name; nothing is lost."""
 
 import json
-import os
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from f3l_process import f3l
 
 from f3l_cli.errors import RunDirError
 from f3l_cli.runs.rundir import RunDir
 from f3l_cli.storage import read_npz, write_npz
 
 STRUCTURE = Path(__file__).parent / "structure_small.yaml"
-F3L = [sys.executable, "-m", "f3l_cli"]
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
-
-
-def f3l(*args):
-    return subprocess.run([*F3L, *map(str, args)], capture_output=True, text=True, env=ENV, timeout=120)
 
 
 @pytest.fixture(scope="module")

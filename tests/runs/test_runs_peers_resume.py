@@ -2,36 +2,28 @@
 to primitives bit-identical to an uninterrupted run, and evaluates."""
 
 import json
-import os
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
+from f3l_process import ENV, F3L, f3l
 
 pytestmark = pytest.mark.thorough  # make test-thorough (and .ci/run): the kill/resume check of test_runs_resume, for peers
 
 STRUCTURE = Path(__file__).parent / "structure_peers.yaml"
-F3L = [sys.executable, "-m", "f3l_cli"]
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
-
-
-def f3l(*args):
-    proc = subprocess.run([*F3L, *map(str, args)], capture_output=True, text=True, env=ENV, timeout=120)
-    assert proc.returncode == 0, f"f3l {' '.join(map(str, args))} exited {proc.returncode}:\n{proc.stderr}"
-    return proc
 
 
 def prints(run_dir):
-    return {n: p["sha256"] for n, p in json.loads(f3l("inspect", run_dir, "--json").stdout)["primitives"].items()}
+    info = json.loads(f3l("inspect", run_dir, "--json", check=True).stdout)
+    return {n: p["sha256"] for n, p in info["primitives"].items()}
 
 
 def test_peer_run_killed_mid_mutual_step_resumes_bit_identically_and_evaluates(tmp_path):
     reference = tmp_path / "ref"
-    f3l("run", STRUCTURE, "--run-dir", reference)
+    f3l("run", STRUCTURE, "--run-dir", reference, check=True)
     run_dir = tmp_path / "run"
     proc = subprocess.Popen([*F3L, "run", str(STRUCTURE), "--run-dir", str(run_dir)],
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV)
@@ -42,9 +34,10 @@ def test_peer_run_killed_mid_mutual_step_resumes_bit_identically_and_evaluates(t
     proc.send_signal(signal.SIGKILL)
     assert proc.wait(timeout=60) == -9, "the run finished before the signal (machine too fast)"
     assert not (run_dir / "steps" / "3" / "result").exists()
-    f3l("resume", run_dir)
+    f3l("resume", run_dir, check=True)
     assert prints(run_dir) == prints(reference)
     out = tmp_path / "eval.json"
-    f3l("evaluate", run_dir, "--grid", "s_frontal=-0.16:0.16:3", "--grid", "s_lateral=-0.16:0.16:3", "--json", out)
+    f3l("evaluate", run_dir, "--grid", "s_frontal=-0.16:0.16:3", "--grid", "s_lateral=-0.16:0.16:3", "--json", out,
+        check=True)
     report = json.loads(out.read_text())
     assert len(report["cells"]) == 9 and np.isfinite(report["mean_cost"])

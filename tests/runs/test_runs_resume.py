@@ -7,28 +7,19 @@ import os
 import random
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pytest
+from f3l_process import ENV, F3L, f3l
 
 HERE = Path(__file__).parent
 STRUCTURE = HERE / "structure_small.yaml"
 LONGER = ["--set", "defaults.samplesToStop=900", "--set", "steps.6.settings.samplesToStop=300"]
-F3L = [sys.executable, "-m", "f3l_cli"]
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
-
-
-def f3l(*args, check=True, timeout=120):
-    proc = subprocess.run([*F3L, *map(str, args)], capture_output=True, text=True, env=ENV, timeout=timeout)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"f3l {' '.join(map(str, args))} exited {proc.returncode}:\n{proc.stderr}")
-    return proc
 
 
 def prints(run_dir):
-    info = json.loads(f3l("inspect", run_dir, "--json").stdout)
+    info = json.loads(f3l("inspect", run_dir, "--json", check=True).stdout)
     return {name: p["sha256"] for name, p in info["primitives"].items()}, info
 
 
@@ -38,7 +29,7 @@ def timed_reference(tmp_path_factory):
     on a fast machine as on a slow one)."""
     run_dir = tmp_path_factory.mktemp("ref") / "run"
     started = time.perf_counter()
-    f3l("run", STRUCTURE, "--run-dir", run_dir, *LONGER)
+    f3l("run", STRUCTURE, "--run-dir", run_dir, *LONGER, check=True)
     seconds = time.perf_counter() - started
     fingerprints, info = prints(run_dir)
     assert info["status"] == "COMPLETED" and len(fingerprints) == 3
@@ -107,7 +98,7 @@ def test_interrupt_then_resume_is_bit_identical(reference, tmp_path, sig, moment
         assert rc == 130, err
         assert f"f3l resume {run_dir}" in err and "Traceback" not in err
         assert json.loads((run_dir / "run.json").read_text())["status"] == "INTERRUPTED"
-    f3l("resume", run_dir, "--workers", 2 if sig == signal.SIGTERM else 1)  # the worker count is free
+    f3l("resume", run_dir, "--workers", 2 if sig == signal.SIGTERM else 1, check=True)  # the worker count is free
     fingerprints, info = prints(run_dir)
     assert fingerprints == reference
     assert info["status"] == "COMPLETED" and info["recording"]["complete"]
@@ -123,11 +114,11 @@ def test_a_run_whose_samples_are_walked_twice_resumes_bit_for_bit(tmp_path):
     """sampleRepeats 2 in batches of 3 samples (6 walks a batch): killed with -9 after its first
     checkpoint and resumed, it ends with the uninterrupted run's primitives."""
     repeats = ("--set", "defaults.sampleRepeats=2", "--set", "defaults.batchSize=3")
-    f3l("run", STRUCTURE, "--run-dir", tmp_path / "reference", *repeats)
+    f3l("run", STRUCTURE, "--run-dir", tmp_path / "reference", *repeats, check=True)
     run_dir = tmp_path / "run"
     rc, err = _interrupt(run_dir, signal.SIGKILL, "first checkpoint", 0.013, settings=repeats)
     assert rc == -9, err
-    f3l("resume", run_dir, "--workers", 2)
+    f3l("resume", run_dir, "--workers", 2, check=True)
     assert prints(run_dir)[0] == prints(tmp_path / "reference")[0]
 
 
@@ -164,11 +155,11 @@ def test_workers_and_batches(tmp_path):
     got = []
     for workers in (1, 2):
         run_dir = tmp_path / f"w{workers}"
-        f3l("run", STRUCTURE, "--run-dir", run_dir, "--workers", workers, "--set", "defaults.batchSize=4")
+        f3l("run", STRUCTURE, "--run-dir", run_dir, "--workers", workers, "--set", "defaults.batchSize=4", check=True)
         got.append(prints(run_dir)[0])
     assert got[0] == got[1]
     serial = tmp_path / "b1"
-    f3l("run", STRUCTURE, "--run-dir", serial)
+    f3l("run", STRUCTURE, "--run-dir", serial, check=True)
     assert prints(serial)[0] != got[0]  # batchSize is part of the config: it does change results
 
 
@@ -214,7 +205,7 @@ def test_kill9_with_workers_leaves_no_processes_and_resumes(reference, tmp_path)
     while time.time() < end and any(os.path.exists(f"/proc/{p}") for p in workers):
         time.sleep(0.1)
     assert not [p for p in workers if os.path.exists(f"/proc/{p}")], "worker processes outlived a kill -9"
-    f3l("resume", run_dir, "--workers", 2)
+    f3l("resume", run_dir, "--workers", 2, check=True)
     assert prints(run_dir)[0] == reference
 
 
@@ -225,13 +216,13 @@ def test_a_run_whose_structure_copy_is_deleted_resumes_and_reports_from_its_stor
     code, _ = _interrupt(run_dir, signal.SIGKILL, "step 3", 0.0)
     assert code != 0 and (run_dir / "plan.json").exists()
     (run_dir / "structure.yaml").unlink()
-    shown = f3l("inspect", run_dir).stdout
+    shown = f3l("inspect", run_dir, check=True).stdout
     assert "plan from plan.json" in shown and "structure.yaml copy deleted" in shown
     assert "learns omni2 (from 5); fixed frontal@1, lateral@2" in shown
-    f3l("resume", run_dir)
+    f3l("resume", run_dir, check=True)
     assert prints(run_dir)[0] == reference
-    f3l("export", run_dir, "-o", tmp_path / "policy.npz")
-    f3l("evaluate", run_dir, "--grid", "s_frontal=-0.1:0.1:2", "--grid", "s_lateral=0:0:1")
+    f3l("export", run_dir, "-o", tmp_path / "policy.npz", check=True)
+    f3l("evaluate", run_dir, "--grid", "s_frontal=-0.1:0.1:2", "--grid", "s_lateral=0:0:1", check=True)
     from f3l_cli.f3l.policy import Policy
     assert Policy.load(tmp_path / "policy.npz").source["structure"] is None
 
@@ -241,7 +232,7 @@ def test_a_run_from_before_plan_json_is_recompiled_and_an_edited_copy_is_refused
     structure: a setting added since (absent from its resolved.json) is no difference, an edit is."""
     run_dir = tmp_path / "run"
     f3l("run", STRUCTURE, "--run-dir", run_dir, "--set", "defaults.samplesToStop=30",
-        "--set", "steps.6.settings.samplesToStop=30")
+        "--set", "steps.6.settings.samplesToStop=30", check=True)
     expected = prints(run_dir)[0]
     (run_dir / "plan.json").unlink()
     resolved = json.loads((run_dir / "resolved.json").read_text())
@@ -260,7 +251,7 @@ def test_a_run_from_before_plan_json_is_recompiled_and_an_edited_copy_is_refused
 def test_an_edited_structure_copy_is_reported_not_read_and_a_plan_of_another_version_is_refused(tmp_path):
     run_dir = tmp_path / "run"
     f3l("run", STRUCTURE, "--run-dir", run_dir, "--set", "defaults.samplesToStop=30",
-        "--set", "steps.6.settings.samplesToStop=30")
+        "--set", "steps.6.settings.samplesToStop=30", check=True)
     expected = prints(run_dir)[0]
     copy = run_dir / "structure.yaml"
     copy.write_text(copy.read_text().replace("lambda: 150", "lambda: 140"))

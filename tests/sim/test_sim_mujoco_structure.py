@@ -2,21 +2,18 @@
 first checkpoint, `f3l resume`, the same primitives as an uninterrupted run, then `f3l evaluate`."""
 
 import json
-import os
 import signal
 import subprocess
-import sys
 import time
 
 import numpy as np
 import pytest
+from f3l_process import ENV, F3L, f3l
 
 from f3l_cli.tasks.darwin_slopes import DarwinSlopes
 
 pytestmark = pytest.mark.thorough  # make test-thorough (and .ci/run): a robot run killed and resumed (test_sim_mujoco: the engine itself)
 
-F3L = [sys.executable, "-m", "f3l_cli"]
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1"}
 STRUCTURE = """\
 name: darwin-mujoco-small
 seed: 3
@@ -33,14 +30,8 @@ steps:
 """
 
 
-def f3l(*args, timeout=300):
-    done = subprocess.run([*F3L, *map(str, args)], capture_output=True, text=True, env=ENV, timeout=timeout)
-    assert done.returncode == 0, f"f3l {' '.join(map(str, args))}: {done.stderr}"
-    return done
-
-
 def fingerprints(run_dir):
-    info = json.loads(f3l("inspect", run_dir, "--json").stdout)
+    info = json.loads(f3l("inspect", run_dir, "--json", check=True).stdout)
     assert info["status"] == "COMPLETED"
     return {name: p["sha256"] for name, p in info["primitives"].items()}
 
@@ -48,7 +39,7 @@ def fingerprints(run_dir):
 def test_a_mujoco_structure_resumes_bit_identically_after_kill_9_and_evaluates(tmp_path):
     structure = tmp_path / "mujoco.yaml"
     structure.write_text(STRUCTURE)
-    f3l("run", structure, "--run-dir", tmp_path / "reference")
+    f3l("run", structure, "--run-dir", tmp_path / "reference", check=True)
     reference = fingerprints(tmp_path / "reference")
 
     run_dir = tmp_path / "killed"
@@ -61,12 +52,12 @@ def test_a_mujoco_structure_resumes_bit_identically_after_kill_9_and_evaluates(t
     assert proc.poll() is None, "the run ended before it could be killed"
     proc.send_signal(signal.SIGKILL)
     proc.wait(timeout=30)
-    f3l("resume", run_dir)
+    f3l("resume", run_dir, check=True)
     assert fingerprints(run_dir) == reference
 
     out = tmp_path / "report"
     f3l("evaluate", run_dir, "--grid", "s_frontal=-0.1:0.1:2", "--grid", "s_lateral=-0.05:0.05:2",
-        "--out", out, "--json", tmp_path / "evaluation.json")
+        "--out", out, "--json", tmp_path / "evaluation.json", check=True)
     report = json.loads((tmp_path / "evaluation.json").read_text())
     assert report["task"]["options"]["engine"] == "mujoco" and len(report["cells"]) == 4
     # the evaluation ran MuJoCo: a cell's default cost is this process's MuJoCo rollout, to the bit

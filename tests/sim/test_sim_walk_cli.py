@@ -2,23 +2,15 @@
 
 import json
 import math
-import os
 import signal
 import subprocess
-import sys
 import time
 from types import SimpleNamespace
 
 import pytest
+from f3l_process import ENV, F3L, f3l
 
 from f3l_cli.recording.mcap_io import read_attachments, read_messages
-
-F3L = [sys.executable, "-m", "f3l_cli"]
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
-
-
-def f3l(*args, cwd):
-    return subprocess.run([*F3L, *args], capture_output=True, text=True, timeout=300, cwd=cwd, env=ENV)
 
 
 @pytest.fixture(scope="module")

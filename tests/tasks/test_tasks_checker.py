@@ -1,13 +1,12 @@
 """`f3l check-task` passes a good task and names the check, and why, for each kind of bad one;
 `f3l run` refuses a task that fails the cheap checks before it starts."""
 
-import os
 import subprocess
-import sys
 import textwrap
 import time
 
 import pytest
+from f3l_process import ENV, F3L, f3l
 
 from f3l_cli.tasks.checker import check_task
 
@@ -124,16 +123,11 @@ def test_each_kind_of_bad_task_fails_the_check_that_says_why(folder, name, check
     assert list(failed) == [check] and why in failed[check]
 
 
-ENV = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
-
-
 def test_the_command_exits_0_only_when_all_pass(folder):
-    good = subprocess.run([sys.executable, "-m", "f3l_cli", "check-task", "mytasks:Good", "--option", "noise=0.02"],
-                          capture_output=True, text=True, cwd=folder, env=ENV, timeout=120)
+    good = f3l("check-task", "mytasks:Good", "--option", "noise=0.02", cwd=folder)
     assert good.returncode == 0, good.stderr
     assert len(good.stdout.splitlines()) == 7 and all(line.startswith("PASS ") for line in good.stdout.splitlines())
-    bad = subprocess.run([sys.executable, "-m", "f3l_cli", "check-task", "mytasks:NotANumber"],
-                         capture_output=True, text=True, cwd=folder, env=ENV, timeout=120)
+    bad = f3l("check-task", "mytasks:NotANumber", cwd=folder)
     assert bad.returncode == 1 and "Traceback" not in bad.stderr
     assert "FAIL cost: at state (0, 1): task returned a non-finite cost (nan)" in bad.stdout
     assert "SKIP reproducible" in bad.stdout and "1 of 7 checks failed (cost)" in bad.stderr
@@ -141,16 +135,14 @@ def test_the_command_exits_0_only_when_all_pass(folder):
 
 def test_a_task_that_ends_its_process_or_hangs_is_reported_line_by_line(folder, tmp_path, one_error_line):
     """check-task printed nothing for either: the task ran in its own process, its lines were held back."""
-    ends = subprocess.run([sys.executable, "-m", "f3l_cli", "check-task", "mytasks:EndsItsProcess"],
-                          capture_output=True, text=True, cwd=folder, env=ENV, timeout=120)
+    ends = f3l("check-task", "mytasks:EndsItsProcess", cwd=folder)
     one_error_line(ends, "1 of 7 checks failed (cost)")
     assert "FAIL cost: at state (0, 1): the task ended its process (exit status 3)" in ends.stdout
-    hangs = subprocess.run([sys.executable, "-m", "f3l_cli", "check-task", "mytasks:Hangs", "--timeout", "1"],
-                           capture_output=True, text=True, cwd=folder, env=ENV, timeout=120)
+    hangs = f3l("check-task", "mytasks:Hangs", "--timeout", "1", cwd=folder)
     one_error_line(hangs, "1 of 7 checks failed (cost)")
     assert "FAIL cost: at state (0, 1): no cost after 1 s" in hangs.stdout
     with open(tmp_path / "out", "w") as out:  # a pipe to a file, not a terminal: lines still come one by one
-        waiting = subprocess.Popen([sys.executable, "-m", "f3l_cli", "check-task", "mytasks:Hangs"], stdout=out,
+        waiting = subprocess.Popen([*F3L, "check-task", "mytasks:Hangs"], stdout=out,
                                    stderr=subprocess.DEVNULL, cwd=folder, env=ENV)
     try:
         end = time.time() + 60
@@ -168,7 +160,6 @@ def test_run_refuses_a_task_that_fails_the_cheap_checks(folder):
     (folder / "s.yaml").write_text('task: {performer: "mytasks:Unpicklable"}\n'
                                    'primitives: {p: {states: [s], parameters: [a]}}\n'
                                    'steps: {"1": {learn: [p], settings: {samplesToStop: 5}}}\n')
-    proc = subprocess.run([sys.executable, "-m", "f3l_cli", "run", "s.yaml", "--run-dir", "never"],
-                          capture_output=True, text=True, cwd=folder, env=ENV, timeout=120)
+    proc = f3l("run", "s.yaml", "--run-dir", "never", cwd=folder)
     assert proc.returncode == 1 and "FAIL picklable: the task cannot be pickled" in proc.stderr
     assert not (folder / "never").exists()
