@@ -1,10 +1,11 @@
 """`f3l bench crkr --learner` and `f3l bench contextual`: the learners side by side, one JSON contract."""
 
 import json
+from functools import partial
 
 import numpy as np
 import pytest
-from f3l_process import f3l
+from f3l_process import f3l as run_f3l
 
 from f3l_cli.bench.chapter3 import PROBLEMS as CHAPTER3
 from f3l_cli.bench.contextual import PROBLEMS as CONTEXTUAL
@@ -13,6 +14,8 @@ from f3l_cli.bench.protocol import run_benchmark, summary_rows
 from f3l_cli.commands.bench import parse_overrides
 from f3l_cli.errors import InputError, SettingsError
 from f3l_cli.tasks.contextual import ContextualRosenbrock, ContextualSphere, rosenbrock, sphere
+
+f3l = partial(run_f3l, timeout=120)  # this module's limit per CLI call, in seconds
 
 
 def test_bench_crkr_runs_the_learners_side_by_side(tmp_path):

@@ -4,9 +4,13 @@ import csv
 import json
 import os
 import sys
+from functools import partial
 
 import pytest
-from f3l_process import ENV, f3l
+from f3l_process import ENV
+from f3l_process import f3l as run_f3l
+
+f3l = partial(run_f3l, timeout=120)  # this module's limit per CLI call, in seconds
 
 TASK = '''
 import math

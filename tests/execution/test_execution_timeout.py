@@ -20,7 +20,7 @@ def test_a_hanging_rollout_is_stopped_and_recorded_as_failed(tmp_path, tools):
     for workers in (1, 2):  # one worker runs in its own process too, so that it can be stopped
         tools.f3l("run", structure, "--run-dir", tmp_path / f"w{workers}", "--workers", workers,
                   "--set", "defaults.rolloutTimeout=0.4", "--set", "defaults.batchSize=4",
-                  "--set", "defaults.testEvery=0", check=True)
+                  "--set", "defaults.testEvery=0", check=True, timeout=120)
         check_timed_out_run(tools, tmp_path / f"w{workers}")
     # the rollouts in flight beside a stopped one ran again, unharmed: the result is the workers' choice
     assert tools.fingerprints(tmp_path / "w1") == tools.fingerprints(tmp_path / "w2")

@@ -1,15 +1,18 @@
 """Damaged or foreign run directories and recordings are refused by name; nothing is lost."""
 
 import json
+from functools import partial
 from pathlib import Path
 
 import numpy as np
 import pytest
-from f3l_process import f3l
+from f3l_process import f3l as run_f3l
 
 from f3l_cli.errors import RunDirError
 from f3l_cli.runs.rundir import RunDir
 from f3l_cli.storage import read_npz, write_npz
+
+f3l = partial(run_f3l, timeout=120)  # this module's limit per CLI call, in seconds
 
 STRUCTURE = Path(__file__).parent / "structure_small.yaml"
 

@@ -5,11 +5,15 @@ import json
 import signal
 import subprocess
 import time
+from functools import partial
 from pathlib import Path
 
 import numpy as np
 import pytest
-from f3l_process import ENV, F3L, f3l
+from f3l_process import ENV, F3L
+from f3l_process import f3l as run_f3l
+
+f3l = partial(run_f3l, timeout=120)  # this module's limit per CLI call, in seconds
 
 pytestmark = pytest.mark.thorough  # make test-thorough (and .ci/run): the kill/resume check of test_runs_resume, for peers
 

@@ -8,10 +8,14 @@ import random
 import signal
 import subprocess
 import time
+from functools import partial
 from pathlib import Path
 
 import pytest
-from f3l_process import ENV, F3L, f3l
+from f3l_process import ENV, F3L
+from f3l_process import f3l as run_f3l
+
+f3l = partial(run_f3l, timeout=120)  # this module's limit per CLI call, in seconds
 
 HERE = Path(__file__).parent
 STRUCTURE = HERE / "structure_small.yaml"

@@ -4,11 +4,15 @@
 import subprocess
 import textwrap
 import time
+from functools import partial
 
 import pytest
-from f3l_process import ENV, F3L, f3l
+from f3l_process import ENV, F3L
+from f3l_process import f3l as run_f3l
 
 from f3l_cli.tasks.checker import check_task
+
+f3l = partial(run_f3l, timeout=120)  # this module's limit per CLI call, in seconds
 
 TASKS = textwrap.dedent('''
     import os
