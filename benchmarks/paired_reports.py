@@ -50,7 +50,7 @@ def paired(a: dict, b: dict) -> dict:
             "falls_a": a["falls"], "falls_b": b["falls"], "walks": n * int(a.get("repeats", 1)),
             "difference": float(d.mean()), "interval": [float(d.mean()) - half, float(d.mean()) + half],
             "b_worse": int(np.sum(d > tol)), "b_better": int(np.sum(d < -tol)), "tolerance": tol,
-            "worst": sorted(((float(x), s) for x, s in zip(d, states_a)), key=lambda t: -abs(t[0]))[:5]}
+            "largest": sorted(((float(x), s) for x, s in zip(d, states_a)), key=lambda t: -abs(t[0]))[:5]}
 
 
 def main() -> None:
@@ -68,7 +68,8 @@ def main() -> None:
     lo, hi = r["interval"]
     print(f"B - A over {r['states']} states: {r['difference']:+.4g} (95 % interval {lo:+.4g} to {hi:+.4g}); "
           f"B worse at {r['b_worse']}, better at {r['b_better']} by > {r['tolerance']:g}")
-    for x, s in r["worst"]:
+    print("the largest differences, B - A:")
+    for x, s in r["largest"]:
         print(f"  {', '.join(f'{k} {v:+.3f}' for k, v in s.items())}: {x:+.4g}")
 
 

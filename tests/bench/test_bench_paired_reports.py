@@ -38,7 +38,7 @@ def test_difference_and_interval_over_the_states(tmp_path):
     assert abs(r["interval"][1] - (d.mean() + half)) < 1e-4
     assert (r["b_worse"], r["b_better"]) == (1, 1)  # +0.12 worse, -0.10 better; the rest within 0.05
     assert (r["falls_a"], r["falls_b"], r["walks"]) == (1, 0, 15)
-    assert r["worst"][0][0] == d[3]
+    assert r["largest"][0][0] == d[3]
 
 
 def test_refuses_reports_of_other_episodes(tmp_path):
