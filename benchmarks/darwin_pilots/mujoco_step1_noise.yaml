@@ -4,7 +4,7 @@
 # the shipped 0.5 deg on a validation set of the frontal line that no other choice looked at
 # (seed 4049: not the training seed 1, not the held-out seed 2027):
 #
-#   f3l run benchmarks/darwin_pilots/mujoco_step1_noise.yaml --workers 2 --reuse runs/mujoco_learn16
+#   f3l run benchmarks/darwin_pilots/mujoco_step1_noise.yaml --workers 2  # (--reuse a run of the shipped structure, if one is at hand)
 #   f3l run benchmarks/darwin_pilots/mujoco_step1_noise.yaml --workers 2 \
 #     --set task.options.servo_noise=0 --set task.options.imu_noise=0
 #   f3l run benchmarks/darwin_pilots/mujoco_step1_noise.yaml --workers 2 \
@@ -13,9 +13,9 @@
 #     --option servo_noise=0.0087 --option imu_noise=0.0087
 #
 # Step 1 has no `after` and its seeds come from the root seed and its id, so at 0.5 deg it is
-# run 16's step 1 walk for walk (--reuse replays them); the other two differ in the noise alone.
-# Step 1 gave the largest drop of any line step (test cost 7.67 -> 0.25 in run 16). Notebook
-# section 28.
+# run 16's step 1 walk for walk (walked afresh on 2026-12-25: the same 2,355 rollouts and curve);
+# the other two differ in the noise alone. Step 1 gave the largest drop of any line step (test
+# cost 7.67 -> 0.25 in run 16). Results: notebook section 28 (0.5 deg stays; 1 deg fell more).
 name: mujoco-step1-noise
 seed: 1
 task:
