@@ -13,7 +13,10 @@
 # the sampling begins), and a step's generators come from the root seed and its id, so 6.1 here
 # starts from 5.1's omniA and omniB as it did from 5.2's: this structure should give run 16's
 # policy (the same parameters at every state) in the rollouts of six steps (8,802 - 684 - 474 =
-# 7,644), and every one of its curves falls. Not yet run.
+# 7,644), and every one of its curves falls. Decided before it runs (as for run 17): if all six
+# of its curves end below their first points, it becomes the shipped structure and its export the
+# shipped policy, and its held-out and grid numbers are walked again and reported as they come;
+# otherwise the shipped structure stays. Not yet run.
 #
 #   gamma_walkSlope = (gamma_frontal + (omniA || omniB)) || (gamma_lateral + (omniC || omniD))
 #
