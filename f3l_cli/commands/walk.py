@@ -115,8 +115,33 @@ class _Terminated(KeyboardInterrupt):
     """SIGTERM during a walk: it stops the walk as Ctrl-C does, so the recording is closed, not torn."""
 
 
-def _terminated(signum, frame) -> None:
-    raise _Terminated
+class _Stops:
+    """Ctrl-C and SIGTERM during a walk, held back while the recorder writes: an exception raised
+    inside the MCAP writer leaves its chunk half built, and the closed file then lacks its end.
+    A signal that arrives there is raised as soon as the write has returned."""
+
+    def __init__(self) -> None:
+        self.writing = False
+        self.pending: KeyboardInterrupt | None = None
+
+    def handler(self, signum, frame) -> None:
+        stop = _Terminated() if signum == signal.SIGTERM else KeyboardInterrupt()
+        if self.writing:
+            self.pending = stop
+        else:
+            raise stop
+
+    def guarded(self, write):
+        """``write`` with the stop signals held back while it runs."""
+        def call(*args) -> None:
+            self.writing = True
+            try:
+                write(*args)
+            finally:
+                self.writing = False
+            if self.pending is not None:
+                raise self.pending
+        return call
 
 
 def _real_time(inner, dt: float):
@@ -280,6 +305,7 @@ def walk(
     config = replace(config, params=targets, adapt=adapt_fn, heading_goal=goal_fn)
 
     recorder = None
+    stops = _Stops()
     on_step = None
     if record is not None:
         from f3l_cli.sim.telemetry import WalkRecorder
@@ -289,7 +315,7 @@ def walk(
             "duration_s": config.duration, "params": json.dumps(config.params), "heading_goal": goal_text,
             "policy": str(policy) if policy else "", "adapt": str(adapt_fn is not None),
             "engine": engine, "physics_hz": physics_hz, "solver_iterations": solver_iterations}, config=config)
-        on_step = recorder.record
+        on_step = stops.guarded(recorder.record)
     if gui:
         on_step = _real_time(on_step, episode.CONTROL_DT)
     reached = config.fade_fraction(config.duration)
@@ -298,12 +324,12 @@ def walk(
                    f"slope and the parameters reach {reached:.0%} of their targets (give --fade ≤ --duration)",
                    err=True)
     typer.echo(f"walking {config.duration:g} s (s_frontal {s_frontal:+.3f}, s_lateral {s_lateral:+.3f}) ...", err=True)
-    sigterm = signal.signal(signal.SIGTERM, _terminated)
+    sigterm, sigint = signal.signal(signal.SIGTERM, stops.handler), signal.signal(signal.SIGINT, stops.handler)
     try:
         result = episode.walk(config, on_step=on_step)
         summary = _summary(result, config.duration)
         if recorder is not None:
-            recorder.result(summary)
+            stops.guarded(recorder.result)(summary)
         walks = [("policy" if policy else "walk", result)]
         if compare:
             typer.echo("walking the same episode with the defaults ...", err=True)
@@ -314,6 +340,7 @@ def walk(
         raise Interrupted(f"walk stopped by {'SIGTERM' if isinstance(stop, _Terminated) else 'Ctrl-C'}{kept}") from None
     finally:
         signal.signal(signal.SIGTERM, sigterm)
+        signal.signal(signal.SIGINT, sigint)
         if recorder is not None:
             recorder.close()
     summary.update({"s_frontal": s_frontal, "s_lateral": s_lateral, "fade_s": fade, "hold_s": hold,

@@ -134,6 +134,32 @@ def test_a_walk_killed_mid_way_keeps_a_readable_recording(tmp_path):
     assert info["complete"] is False and info["walk"]["result"] is None and info["walk"]["steps"] > 0
 
 
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
+def test_a_stop_signal_waits_for_the_recorders_write_to_return(signum):
+    """A SIGTERM raised inside the MCAP writer left the recording without its end (seen once in
+    CI under load): a stop that arrives during a write is raised once the write has returned."""
+    import os
+
+    from f3l_cli.commands.walk import _Stops, _Terminated
+    stops, written = _Stops(), []
+
+    def write(sample):
+        os.kill(os.getpid(), signum)  # delivered here, in the middle of the write
+        written.append(sample)
+
+    previous = signal.signal(signum, stops.handler)
+    try:
+        with pytest.raises(KeyboardInterrupt) as stop:
+            stops.guarded(write)("step 1")
+        assert written == ["step 1"]  # the write ran to its end before the stop
+        assert isinstance(stop.value, _Terminated) == (signum == signal.SIGTERM)
+        with pytest.raises(KeyboardInterrupt):  # outside a write the stop is raised at once
+            os.kill(os.getpid(), signum)
+            time.sleep(1)
+    finally:
+        signal.signal(signum, previous)
+
+
 def test_sigterm_closes_a_walks_recording_as_ctrl_c_does(tmp_path, one_error_line):
     """It left a torn recording (SIGINT closed it)."""
     path = tmp_path / "t.mcap"
