@@ -117,8 +117,9 @@ class _Terminated(KeyboardInterrupt):
 
 class _Stops:
     """Ctrl-C and SIGTERM during a walk, held back while the recorder writes: an exception raised
-    inside the MCAP writer leaves its chunk half built, and the closed file then lacks its end.
-    A signal that arrives there is raised as soon as the write has returned."""
+    inside the MCAP writer can leave its chunk half built (the likely cause of a recording without
+    its end, seen once in a loaded CI run). A signal that arrives there is raised as soon as the
+    write has returned."""
 
     def __init__(self) -> None:
         self.writing = False

@@ -136,8 +136,8 @@ def test_a_walk_killed_mid_way_keeps_a_readable_recording(tmp_path):
 
 @pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
 def test_a_stop_signal_waits_for_the_recorders_write_to_return(signum):
-    """A SIGTERM raised inside the MCAP writer left the recording without its end (seen once in
-    CI under load): a stop that arrives during a write is raised once the write has returned."""
+    """A stop that arrives during a write is raised once the write has returned (a SIGTERM in a
+    loaded CI run left a recording without its end, most likely from inside the MCAP writer)."""
     import os
 
     from f3l_cli.commands.walk import _Stops, _Terminated
