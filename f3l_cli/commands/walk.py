@@ -119,7 +119,8 @@ class _Stops:
     """Ctrl-C and SIGTERM during a walk, held back while the recorder writes: an exception raised
     inside the MCAP writer can leave its chunk half built (the likely cause of a recording without
     its end, seen once in a loaded CI run). A signal that arrives there is raised as soon as the
-    write has returned."""
+    write has returned. (A run's ``StopSignals`` only sets a flag that the runner polls between
+    batches; a walk polls nothing, so elsewhere the stop is raised at once, as before.)"""
 
     def __init__(self) -> None:
         self.writing = False

@@ -2,6 +2,7 @@
 
 import json
 import math
+import os
 import signal
 import subprocess
 import time
@@ -138,8 +139,6 @@ def test_a_walk_killed_mid_way_keeps_a_readable_recording(tmp_path):
 def test_a_stop_signal_waits_for_the_recorders_write_to_return(signum):
     """A stop that arrives during a write is raised once the write has returned (a SIGTERM in a
     loaded CI run left a recording without its end, most likely from inside the MCAP writer)."""
-    import os
-
     from f3l_cli.commands.walk import _Stops, _Terminated
     stops, written = _Stops(), []
 
