@@ -1,22 +1,23 @@
 # The thesis' learning structure for DARwIn-OP walking on slopes (section 5.3.5, Figs. 5.9-5.12),
 # learned by itself on MuJoCo: no hints from outside, every search inside the run, every rollout
-# under servo and IMU noise, on the thesis' own 67 + 33 s episode.
+# under servo and IMU noise, on the thesis' own 67 + 33 s episode. Its run, its wall time and its
+# held-out numbers: README ("The robot learns to walk on slopes") and notebook section 29.
 #
 #   f3l run benchmarks/darwin_pilots/mujoco_no_baselines.yaml --workers 2
 #
-# A pilot (notebook section 28): learning_structures/darwin_slopes_mujoco.yaml (run 16's) without
-# steps 5.2 and 6.2, the two that learn from 5.1's and 6.1's baselines. In run 16 both kept the
-# sampling's start at their confirmations (5.2: 6.409 at the end against 5.991 at the start over
-# its 16 training states; 6.2: 0.2302 against 0.2274), so their results were their baselines'
-# primitives and their curves were flat; in run 17 (a search in each, notebook section 27) 5.2's
-# curve rose. A step that keeps its start ends with its baseline's mix (the units are copied as
-# the sampling begins), and a step's generators come from the root seed and its id, so 6.1 here
-# starts from 5.1's omniA and omniB as it did from 5.2's: this structure should give run 16's
-# policy (the same parameters at every state) in the rollouts of six steps (8,802 - 684 - 474 =
-# 7,644), and every one of its curves falls. Decided before it runs (as for run 17): if all six
-# of its curves end below their first points, it becomes the shipped structure and its export the
-# shipped policy, and its held-out and grid numbers are walked again and reported as they come;
-# otherwise the shipped structure stays. Not yet run.
+# A pilot (notebook section 29): run 16's structure (notebook section 26) without steps 5.2 and
+# 6.2, the two that learn from 5.1's and 6.1's baselines. In run 16 both kept the sampling's start
+# at their confirmations (5.2: 6.409 at the end against 5.991 at the start over its 16 training
+# states; 6.2: 0.2302 against 0.2274), so their results were their baselines' primitives and their
+# curves were flat; in run 17 (a search in each, notebook section 27) 5.2's curve rose. A step
+# that keeps its start ends with its baseline's mix (the units are copied as the sampling begins),
+# and a step's generators come from the root seed and its id, so 6.1 here starts from 5.1's omniA
+# and omniB as it did from 5.2's: this structure should give run 16's policy (the same parameters
+# at every state) in the rollouts of six steps (8,802 - 684 - 474 = 7,644), and every one of its
+# curves falls. Decided before it ran (as for run 17): if all six of its curves end below their
+# first points, it becomes the shipped structure (this text, learning_structures/
+# darwin_slopes_mujoco.yaml) and its export the shipped policy, and its held-out and grid numbers
+# are walked again and reported as they come; otherwise the shipped structure stays.
 #
 #   gamma_walkSlope = (gamma_frontal + (omniA || omniB)) || (gamma_lateral + (omniC || omniD))
 #
@@ -74,7 +75,7 @@
 #   the centres of equal parts of each range (testPlacement: centres; the range's ends put 12 of
 #   the omni steps' 16 points on the box's edge, outside the evaluation's +-0.16, where single
 #   late falls moved the curves, section 21); the tests change nothing the run learns.
-name: mujoco-no-baselines
+name: darwin-slopes-mujoco
 seed: 1
 task:
   performer: darwin_slopes
