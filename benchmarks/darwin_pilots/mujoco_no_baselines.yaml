@@ -1,7 +1,7 @@
 # The thesis' learning structure for DARwIn-OP walking on slopes (section 5.3.5, Figs. 5.9-5.12),
 # learned by itself on MuJoCo: no hints from outside, every search inside the run, every rollout
-# under servo and IMU noise, on the thesis' own 67 + 33 s episode. Its run, its wall time and its
-# held-out numbers: README ("The robot learns to walk on slopes") and notebook section 29.
+# under servo and IMU noise, on the thesis' own 67 + 33 s episode. Run 18 (notebook section 29):
+# step 2's curve rose, so by the rule below it was not shipped, and it was stopped before 5.1.
 #
 #   f3l run benchmarks/darwin_pilots/mujoco_no_baselines.yaml --workers 2
 #
@@ -15,9 +15,9 @@
 # and omniB as it did from 5.2's: this structure should give run 16's policy (the same parameters
 # at every state) in the rollouts of six steps (8,802 - 684 - 474 = 7,644), and every one of its
 # curves falls. Decided before it ran (as for run 17): if all six of its curves end below their
-# first points, it becomes the shipped structure (this text, learning_structures/
-# darwin_slopes_mujoco.yaml) and its export the shipped policy, and its held-out and grid numbers
-# are walked again and reported as they come; otherwise the shipped structure stays.
+# first points, it becomes the shipped structure (its text as run 18 walked it, with the shipped
+# structure's name) and its export the shipped policy, and its held-out and grid numbers are
+# walked again and reported as they come; otherwise the shipped structure stays.
 #
 #   gamma_walkSlope = (gamma_frontal + (omniA || omniB)) || (gamma_lateral + (omniC || omniD))
 #
